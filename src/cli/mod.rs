@@ -1,0 +1,68 @@
+//! The `lunette` command line, shared by the native binary and the wasm build run in Node:
+//! all file access goes through [`Io`], so both builds behave the same.
+
+mod args;
+mod info;
+
+use args::{Cli, Command};
+use clap::Parser;
+
+/// File and console access for the command line.
+pub trait Io {
+    fn read(&mut self, path: &str) -> Result<Vec<u8>, String>;
+    fn write(&mut self, path: &str, bytes: &[u8]) -> Result<(), String>;
+    fn list_dir(&mut self, path: &str) -> Result<Vec<String>, String>;
+    fn stdout(&mut self, text: &str);
+    fn stderr(&mut self, text: &str);
+}
+
+/// Runs the command line `args` (without the program name); returns the exit code.
+pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
+    let argv = std::iter::once("lunette".to_string()).chain(args.iter().cloned());
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let text = e.render().to_string();
+            let code = if e.use_stderr() { 2 } else { 0 };
+            if code == 0 { io.stdout(&text) } else { io.stderr(&text) }
+            return code;
+        }
+    };
+    let result = match cli.command {
+        Command::Info { meshes } => info::run(&meshes, io),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(message) => {
+            io.stderr(&format!("lunette: {message}\n"));
+            1
+        }
+    }
+}
+
+/// Reads and loads the mesh at `path`, finding a `.gltf`'s buffers beside it.
+pub(crate) fn load_mesh_file(path: &str, io: &mut dyn Io) -> Result<crate::mesh::LoadedMesh, String> {
+    let bytes = io.read(path)?;
+    let dir = match path.rfind('/') {
+        Some(i) => &path[..=i],
+        None => "",
+    };
+    let siblings = Siblings { dir, io: std::cell::RefCell::new(io) };
+    crate::mesh::load_mesh(path, &bytes, &siblings, Default::default()).map_err(|e| format!("{path}: {e}"))
+}
+
+/// The files beside a mesh on disk, for a `.gltf`'s external buffers.
+struct Siblings<'a> {
+    dir: &'a str,
+    io: std::cell::RefCell<&'a mut dyn Io>,
+}
+
+impl crate::mesh::ExternalFiles for Siblings<'_> {
+    fn get(&self, name: &str) -> Option<Vec<u8>> {
+        self.io.borrow_mut().read(&format!("{}{name}", self.dir)).ok()
+    }
+    fn names(&self) -> Vec<String> {
+        let dir = if self.dir.is_empty() { "." } else { self.dir };
+        self.io.borrow_mut().list_dir(dir).unwrap_or_default()
+    }
+}

@@ -1,0 +1,7 @@
+//! Lunette: label every face of a glasses-frame mesh from a few seeded faces.
+//!
+//! The core (`mesh`, `spectral`, `features`, `learn`, `segment`) is plain Rust; `web` holds the
+//! wasm-bindgen layer and `cli` the command line shared by the native and wasm builds.
+
+pub mod mesh;
+pub mod cli;

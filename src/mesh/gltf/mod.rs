@@ -1,0 +1,134 @@
+//! glTF 2.0 (.gltf with embedded or external buffers, and .glb): every triangle primitive of
+//! every mesh reached from the default scene, in world space.
+
+mod accessor;
+mod buffers;
+
+use super::text::fan;
+use super::{ExternalFiles, MeshError, TriMesh};
+use accessor::{read_indices, read_positions};
+use gltf::mesh::Mode;
+
+/// Extensions that change nothing about triangle geometry, so files requiring them still load.
+const HARMLESS_EXTENSIONS: &[&str] = &[
+    "KHR_materials_unlit",
+    "KHR_texture_transform",
+    "KHR_materials_pbrSpecularGlossiness",
+    "KHR_mesh_quantization",
+    "EXT_mesh_features",
+];
+
+/// Reads a glTF or GLB from `bytes`; `external(uri)` supplies files the JSON refers to.
+pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<TriMesh, MeshError> {
+    let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| MeshError::Gltf(e.to_string()))?;
+    if let Some(ext) = unchecked.extensions_required().find(|e| !HARMLESS_EXTENSIONS.contains(e)) {
+        let what = if ext == "KHR_draco_mesh_compression" { " (Draco-compressed geometry)" } else { "" };
+        return Err(MeshError::Unsupported(format!("glTF extension {ext}{what}; export the file without it")));
+    }
+    // Validation checks every cross-reference, which the document accessors otherwise unwrap.
+    let blob = unchecked.blob;
+    let document = gltf::Document::from_json(unchecked.document.into_json())
+        .map_err(|e| MeshError::Gltf(format!("invalid file: {e}")))?;
+    let gltf = gltf::Gltf { document, blob };
+    let buffers = buffers::load(&gltf, external)?;
+    let mut mesh = TriMesh::default();
+    for (node, world) in scene_nodes(&gltf) {
+        if let Some(m) = node.mesh() {
+            for primitive in m.primitives() {
+                let part = read_primitive(&primitive, &buffers)?;
+                mesh.append(&transformed(part, &world));
+            }
+        }
+    }
+    Ok(mesh)
+}
+
+type Matrix = [[f64; 4]; 4];
+
+/// Nodes of the default scene (or the first, or every root node) with world matrices.
+fn scene_nodes(gltf: &gltf::Gltf) -> Vec<(gltf::Node<'_>, Matrix)> {
+    let roots: Vec<gltf::Node> = match gltf.default_scene().or_else(|| gltf.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => gltf.nodes().collect(),
+    };
+    let mut out = Vec::new();
+    let mut stack: Vec<(gltf::Node, Matrix, usize)> = roots.into_iter().map(|n| (n, IDENTITY, 0)).collect();
+    while let Some((node, parent, depth)) = stack.pop() {
+        // Malformed files can make the node graph cyclic; real scenes are never this deep.
+        if depth > 64 || out.len() > 1 << 20 {
+            continue;
+        }
+        let world = multiply(&parent, &local_matrix(&node));
+        stack.extend(node.children().map(|c| (c, world, depth + 1)));
+        out.push((node, world));
+    }
+    out
+}
+
+const IDENTITY: Matrix = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+
+fn local_matrix(node: &gltf::Node) -> Matrix {
+    node.transform().matrix().map(|col| col.map(|v| v as f64))
+}
+
+/// Column-major product a·b.
+fn multiply(a: &Matrix, b: &Matrix) -> Matrix {
+    std::array::from_fn(|col| std::array::from_fn(|row| (0..4).map(|k| a[k][row] * b[col][k]).sum()))
+}
+
+fn transformed(mut part: TriMesh, m: &Matrix) -> TriMesh {
+    for p in &mut part.positions {
+        *p = std::array::from_fn(|row| m[0][row] * p[0] + m[1][row] * p[1] + m[2][row] * p[2] + m[3][row]);
+    }
+    if determinant3(m) < 0.0 {
+        // A mirroring transform flips winding; keep faces outward.
+        for f in &mut part.faces {
+            f.swap(1, 2);
+        }
+    }
+    part
+}
+
+fn determinant3(m: &Matrix) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2]) - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2])
+        + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2])
+}
+
+fn read_primitive(primitive: &gltf::Primitive, buffers: &[Vec<u8>]) -> Result<TriMesh, MeshError> {
+    let mode = primitive.mode();
+    if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
+        return Err(MeshError::Unsupported(format!(
+            "glTF primitive mode {mode:?} (mesh {}): only triangles can be segmented",
+            primitive.index()
+        )));
+    }
+    let position = primitive
+        .get(&gltf::Semantic::Positions)
+        .ok_or_else(|| MeshError::Gltf(format!("primitive {} has no POSITION attribute", primitive.index())))?;
+    let positions = read_positions(&position, buffers)?;
+    let indices = match primitive.indices() {
+        Some(a) => read_indices(&a, buffers)?,
+        None => (0..positions.len() as u32).collect(),
+    };
+    let faces = assemble(&indices, mode);
+    let part = TriMesh { positions, faces };
+    part.validate()?;
+    Ok(part)
+}
+
+fn assemble(indices: &[u32], mode: Mode) -> Vec<[u32; 3]> {
+    match mode {
+        Mode::TriangleStrip => (2..indices.len())
+            .map(|i| {
+                let (a, b, c) = (indices[i - 2], indices[i - 1], indices[i]);
+                if i % 2 == 0 { [a, b, c] } else { [b, a, c] }
+            })
+            .collect(),
+        Mode::TriangleFan => {
+            let mut out = Vec::new();
+            fan(indices, &mut out);
+            out
+        }
+        _ => indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
+    }
+}

@@ -1,0 +1,54 @@
+use super::{read_mesh, ExternalFiles, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
+
+/// A mesh as every later stage wants it: read, welded, with its topology.
+#[derive(Debug, Clone)]
+pub struct LoadedMesh {
+    pub name: String,
+    pub welded: Welded,
+    pub topology: Topology,
+}
+
+/// What `lunette info` and the page report about a loaded mesh.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct MeshSummary {
+    pub file: String,
+    pub input_faces: usize,
+    pub faces: usize,
+    pub vertices: usize,
+    pub components: usize,
+    pub dropped_faces: usize,
+    pub boundary_edges: usize,
+    pub nonmanifold_edges: usize,
+    pub bbox: BoundingBox,
+}
+
+/// Reads, welds and analyses the file `name` with contents `bytes`; `external` supplies the
+/// other files a `.gltf` refers to.
+pub fn load_mesh(
+    name: &str,
+    bytes: &[u8],
+    external: &dyn ExternalFiles,
+    options: ReadOptions,
+) -> Result<LoadedMesh, MeshError> {
+    let input = read_mesh(name, bytes, external, options)?;
+    let welded = weld(&input)?;
+    let topology = topology(&welded.mesh);
+    Ok(LoadedMesh { name: name.to_string(), welded, topology })
+}
+
+impl LoadedMesh {
+    pub fn summary(&self) -> MeshSummary {
+        let mesh = &self.welded.mesh;
+        MeshSummary {
+            file: self.name.clone(),
+            input_faces: self.welded.input_faces(),
+            faces: mesh.face_count(),
+            vertices: mesh.vertex_count(),
+            components: self.topology.components,
+            dropped_faces: self.welded.dropped_faces(),
+            boundary_edges: self.topology.boundary_edges,
+            nonmanifold_edges: self.topology.nonmanifold_edges,
+            bbox: BoundingBox::of(&mesh.positions).expect("welded meshes have vertices"),
+        }
+    }
+}

@@ -1,0 +1,23 @@
+//! Triangle meshes: reading every supported format from bytes, welding, topology.
+
+mod error;
+mod external;
+mod gltf;
+mod load;
+mod obj;
+mod off;
+mod ply;
+mod read;
+mod stl;
+mod text;
+mod topology;
+mod trimesh;
+mod weld;
+
+pub use error::MeshError;
+pub use external::{ExternalFiles, FileMap, NoFiles};
+pub use load::{load_mesh, LoadedMesh, MeshSummary};
+pub use read::{read_mesh, MeshFormat, ReadOptions};
+pub use topology::{Topology, topology};
+pub use trimesh::{BoundingBox, TriMesh};
+pub use weld::{weld, Welded};

@@ -1,0 +1,90 @@
+use super::trimesh::{cross, norm, sub};
+use super::{BoundingBox, MeshError, TriMesh};
+use std::collections::HashMap;
+
+/// A cleaned mesh and the way back to the input it came from.
+#[derive(Debug, Clone)]
+pub struct Welded {
+    /// Welded, compacted mesh without degenerate faces.
+    pub mesh: TriMesh,
+    /// #F_clean: the input face each clean face came from.
+    pub input_face: Vec<u32>,
+    /// #F_input: the clean face of each input face, `None` where it was dropped.
+    pub clean_face: Vec<Option<u32>>,
+}
+
+impl Welded {
+    pub fn input_faces(&self) -> usize {
+        self.clean_face.len()
+    }
+
+    pub fn dropped_faces(&self) -> usize {
+        self.clean_face.iter().filter(|f| f.is_none()).count()
+    }
+}
+
+/// Relative tolerance: vertices closer than this fraction of the bounding-box diagonal merge.
+pub const WELD_TOLERANCE: f64 = 1e-6;
+
+/// Merges vertices of `input` closer than `WELD_TOLERANCE`×diagonal, drops faces that become
+/// degenerate (repeated vertex, zero area) and vertices no face uses.
+pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
+    let bbox = BoundingBox::of(&input.positions).ok_or(MeshError::Empty)?;
+    let diag = bbox.diagonal();
+    let eps = (diag * WELD_TOLERANCE).max(f64::MIN_POSITIVE);
+    let merged = merge_positions(&input.positions, eps);
+    let min_area2 = (diag * diag * 1e-14).max(f64::MIN_POSITIVE);
+    let mut used = vec![u32::MAX; input.positions.len()];
+    let mut mesh = TriMesh::default();
+    let mut input_face = Vec::new();
+    let mut clean_face = vec![None; input.faces.len()];
+    for (f, face) in input.faces.iter().enumerate() {
+        let [a, b, c] = face.map(|i| merged[i as usize]);
+        if a == b || b == c || a == c {
+            continue;
+        }
+        let [pa, pb, pc] = [a, b, c].map(|i| input.positions[i as usize]);
+        if norm(cross(sub(pb, pa), sub(pc, pa))).powi(2) <= min_area2 {
+            continue;
+        }
+        let ids = [a, b, c].map(|i| {
+            if used[i as usize] == u32::MAX {
+                used[i as usize] = mesh.positions.len() as u32;
+                mesh.positions.push(input.positions[i as usize]);
+            }
+            used[i as usize]
+        });
+        clean_face[f] = Some(mesh.faces.len() as u32);
+        input_face.push(f as u32);
+        mesh.faces.push(ids);
+    }
+    if mesh.faces.is_empty() {
+        return Err(MeshError::Empty);
+    }
+    Ok(Welded { mesh, input_face, clean_face })
+}
+
+/// For each vertex, the index of the first vertex within `eps` of it (itself if none).
+fn merge_positions(points: &[[f64; 3]], eps: f64) -> Vec<u32> {
+    let cell = |p: &[f64; 3]| p.map(|c| (c / eps).floor() as i64);
+    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let mut rep = Vec::with_capacity(points.len());
+    for (i, p) in points.iter().enumerate() {
+        let c = cell(p);
+        let found = neighbours(c).find_map(|n| {
+            grid.get(&n)?.iter().copied().find(|&j| norm(sub(points[j as usize], *p)) <= eps)
+        });
+        match found {
+            Some(j) => rep.push(j),
+            None => {
+                grid.entry(c).or_default().push(i as u32);
+                rep.push(i as u32);
+            }
+        }
+    }
+    rep
+}
+
+fn neighbours(c: [i64; 3]) -> impl Iterator<Item = [i64; 3]> {
+    (0..27).map(move |k| [c[0] + k % 3 - 1, c[1] + (k / 3) % 3 - 1, c[2] + k / 9 - 1])
+}

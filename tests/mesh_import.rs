@@ -1,0 +1,174 @@
+//! Every shared mesh loads, welding recovers OFF connectivity, and each format reads right.
+
+mod common;
+use common::{load, psb_off, shared, PSB_IDS};
+use lunette::mesh::{load_mesh, read_mesh, FileMap, MeshError, NoFiles};
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn counts(m: &lunette::mesh::LoadedMesh) -> (usize, usize) {
+    (m.welded.mesh.vertex_count(), m.welded.mesh.face_count())
+}
+
+#[test]
+fn every_psb_off_is_one_closed_manifold_piece() {
+    for id in PSB_IDS {
+        let s = load(&format!("{id}.off"), psb_off(id)).summary();
+        assert_eq!((s.components, s.boundary_edges, s.nonmanifold_edges, s.dropped_faces), (1, 0, 0, 0), "{id}");
+        assert!(s.faces >= 3710 && s.faces <= 14836, "{id}: {} faces", s.faces);
+        let handles4 = s.faces as i64 - (2 * s.vertices as i64 - 4); // closed: F = 2V - 4 + 4g
+        assert!(handles4 >= 0 && handles4 % 4 == 0, "{id}: not a closed surface");
+    }
+}
+
+#[test]
+fn glb_matches_off() {
+    assert_eq!(counts(&load("41.glb", shared!("psb-glasses/gltf/41.glb"))), counts(&load("41.off", psb_off(41))));
+    assert_eq!(counts(&load("46.glb", shared!("psb-glasses/gltf/46.glb"))), counts(&load("46.off", psb_off(46))));
+}
+
+#[test]
+fn split_glb_welds_to_off_connectivity() {
+    let split = load("42-split.glb", shared!("psb-glasses/gltf/42-split.glb"));
+    let raw = read_mesh("42-split.glb", shared!("psb-glasses/gltf/42-split.glb"), &NoFiles, Default::default()).unwrap();
+    assert_eq!(raw.vertex_count(), 3 * raw.face_count(), "the split file really is split");
+    assert_eq!(counts(&split), counts(&load("42.off", psb_off(42))));
+    assert_eq!(split.summary().boundary_edges, 0);
+}
+
+#[test]
+fn gltf_with_external_buffers_matches_off() {
+    let files = FileMap(vec![
+        ("gltf_buffer_0.bin".into(), shared!("psb-glasses/gltf/gltf_buffer_0.bin").to_vec()),
+        ("gltf_buffer_1.bin".into(), shared!("psb-glasses/gltf/gltf_buffer_1.bin").to_vec()),
+    ]);
+    let m = load_mesh("43.gltf", shared!("psb-glasses/gltf/43.gltf"), &files, Default::default()).unwrap();
+    assert_eq!(counts(&m), counts(&load("43.off", psb_off(43))));
+}
+
+#[test]
+fn gltf_without_its_buffers_names_the_missing_file() {
+    let err = load_mesh("43.gltf", shared!("psb-glasses/gltf/43.gltf"), &NoFiles, Default::default()).unwrap_err();
+    assert!(matches!(err, MeshError::MissingFile(ref f) if f == "43.bin"), "{err}");
+}
+
+#[test]
+fn khronos_samples_load() {
+    let boxes: [(&str, &[u8]); 3] = [
+        ("Box.gltf", shared!("gltf-samples/Box-glTF-Embedded/Box.gltf")),
+        ("BoxTextured.gltf", shared!("gltf-samples/BoxTextured-glTF-Embedded/BoxTextured.gltf")),
+        ("BoxTextured.glb", shared!("gltf-samples/BoxTextured-glTF-Binary/BoxTextured.glb")),
+    ];
+    for (name, bytes) in boxes {
+        assert_eq!(counts(&load(name, bytes)), (8, 12), "{name}");
+    }
+    let textured = FileMap(vec![("BoxTextured0.bin".into(), shared!("gltf-samples/BoxTextured-glTF/BoxTextured0.bin").to_vec())]);
+    let m = load_mesh("BoxTextured.gltf", shared!("gltf-samples/BoxTextured-glTF/BoxTextured.gltf"), &textured, Default::default());
+    assert_eq!(counts(&m.unwrap()), (8, 12));
+    let morph = FileMap(vec![("AnimatedMorphCube.bin".into(), shared!("gltf-samples/AnimatedMorphCube-glTF/AnimatedMorphCube.bin").to_vec())]);
+    let m = load_mesh("AnimatedMorphCube.gltf", shared!("gltf-samples/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"), &morph, Default::default());
+    assert_eq!(counts(&m.unwrap()), (8, 12));
+    let engine = load("2CylinderEngine.glb", shared!("gltf-samples/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
+    assert!(engine.summary().components > 1 && engine.summary().faces > 100_000);
+}
+
+#[test]
+fn draco_fails_with_a_clear_error() {
+    let files = FileMap(vec![("2CylinderEngine.bin".into(), shared!("gltf-samples/2CylinderEngine-glTF-Draco/2CylinderEngine.bin").to_vec())]);
+    let err = load_mesh("e.gltf", shared!("gltf-samples/2CylinderEngine-glTF-Draco/2CylinderEngine.gltf"), &files, Default::default()).unwrap_err();
+    assert!(err.to_string().contains("KHR_draco_mesh_compression"), "{err}");
+}
+
+const QUAD_OBJ: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3 4\nf 1 2 5\n";
+
+#[test]
+fn obj_polygons_are_triangulated() {
+    let m = load("q.obj", QUAD_OBJ.as_bytes());
+    assert_eq!(counts(&m), (5, 3));
+}
+
+fn tetra_ply_ascii() -> String {
+    "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n\
+     element face 4\nproperty list uchar int vertex_indices\nend_header\n\
+     0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+        .to_string()
+}
+
+fn tetra_ply_binary(big: bool) -> Vec<u8> {
+    let order = if big { "binary_big_endian" } else { "binary_little_endian" };
+    let mut out = format!(
+        "ply\nformat {order} 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n\
+         element face 4\nproperty list uchar uint vertex_indices\nend_header\n"
+    )
+    .into_bytes();
+    let points = [[0.0f64, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for p in points {
+        for c in p {
+            out.extend(if big { c.to_be_bytes() } else { c.to_le_bytes() });
+        }
+    }
+    for f in [[0u32, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        out.push(3);
+        for i in f {
+            out.extend(if big { i.to_be_bytes() } else { i.to_le_bytes() });
+        }
+    }
+    out
+}
+
+#[test]
+fn ply_ascii_and_binary_agree() {
+    let ascii = load("t.ply", tetra_ply_ascii().as_bytes()).welded.mesh;
+    for big in [false, true] {
+        let binary = load("t.ply", &tetra_ply_binary(big)).welded.mesh;
+        assert_eq!(binary, ascii, "big endian: {big}");
+    }
+    assert_eq!(load("t.ply", tetra_ply_ascii().as_bytes()).summary().boundary_edges, 0);
+}
+
+fn tetra_stl_binary() -> Vec<u8> {
+    let p = [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut out = vec![0u8; 80];
+    out.extend(4u32.to_le_bytes());
+    for f in [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        out.extend([0u8; 12]);
+        for i in f {
+            for c in p[i] {
+                out.extend(c.to_le_bytes());
+            }
+        }
+        out.extend([0u8; 2]);
+    }
+    out
+}
+
+#[test]
+fn stl_soups_weld_into_a_closed_tetrahedron() {
+    let binary = load("t.stl", &tetra_stl_binary());
+    assert_eq!((counts(&binary), binary.summary().boundary_edges), ((4, 4), 0));
+    let ascii = "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    assert_eq!(counts(&load("t.stl", ascii.as_bytes())), (3, 1));
+}
+
+#[test]
+fn degenerate_faces_are_dropped_and_mapped() {
+    let off = "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 1 2\n3 0 0 1\n3 0 1 3\n";
+    let m = load("d.off", off.as_bytes());
+    assert_eq!(m.welded.dropped_faces(), 2);
+    assert_eq!(m.welded.clean_face, vec![Some(0), None, None]);
+    assert_eq!(m.welded.mesh.vertex_count(), 3, "the unused vertex is gone");
+}
+
+#[test]
+fn bad_inputs_give_typed_errors() {
+    let read = |name: &str, bytes: &[u8]| read_mesh(name, bytes, &NoFiles, Default::default());
+    assert!(matches!(read("a.off", b""), Err(MeshError::Truncated { .. })));
+    assert!(matches!(read("a.off", b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), Err(MeshError::IndexOutOfRange { index: 7, .. })));
+    assert!(matches!(read("a.off", b"OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), Err(MeshError::NonFinite { vertex: 1 })));
+    assert!(matches!(read("a.off", b"OFF\n99999999 1 0\n0 0 0\n"), Err(MeshError::Truncated { .. })));
+    assert!(matches!(read("a.glb", b"glTF\x02\0\0\0\xff\xff\xff\xff"), Err(MeshError::Gltf(_))));
+    assert!(matches!(read("a.ply", b"plx\n"), Err(MeshError::BadHeader { .. })));
+    assert!(matches!(read("a.xyz", b"hello"), Err(MeshError::UnknownFormat(_))));
+    let stl = tetra_stl_binary();
+    assert!(matches!(read("a.stl", &stl[..stl.len() - 7]), Err(MeshError::Truncated { .. })));
+}
