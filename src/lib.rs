@@ -5,3 +5,6 @@
 
 pub mod mesh;
 pub mod cli;
+pub mod generate;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

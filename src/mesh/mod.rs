@@ -11,8 +11,9 @@ mod read;
 mod stl;
 mod text;
 mod topology;
-mod trimesh;
+pub(crate) mod trimesh;
 mod weld;
+mod write_glb;
 
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
@@ -21,3 +22,4 @@ pub use read::{read_mesh, MeshFormat, ReadOptions};
 pub use topology::{Topology, topology};
 pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};
+pub use write_glb::{write_glb, ExportLabel};

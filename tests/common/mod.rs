@@ -6,6 +6,7 @@ macro_rules! shared {
         include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/", $path)).as_slice()
     };
 }
+#[allow(unused_imports)]
 pub(crate) use shared;
 
 pub const PSB_IDS: [u32; 10] = [41, 42, 43, 44, 45, 46, 47, 48, 49, 50];

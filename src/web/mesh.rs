@@ -1,0 +1,67 @@
+use crate::generate::{generate_frame, FrameParams};
+use crate::mesh::{load_mesh, FileMap, LoadedMesh, MeshFormat};
+use wasm_bindgen::prelude::*;
+
+/// A mesh loaded in wasm memory, with what the page needs to draw and report it.
+#[wasm_bindgen]
+pub struct MeshHandle {
+    mesh: LoadedMesh,
+    truth: Option<Vec<u32>>,
+    label_names: Vec<String>,
+}
+
+#[wasm_bindgen]
+impl MeshHandle {
+    /// The statistics `lunette info` prints, as a JS object.
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.mesh.summary()).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// #V×3 welded positions, flattened.
+    pub fn positions(&self) -> Vec<f32> {
+        self.mesh.welded.mesh.positions.iter().flatten().map(|&c| c as f32).collect()
+    }
+
+    /// #F×3 vertex indices of the welded mesh, flattened.
+    pub fn indices(&self) -> Vec<u32> {
+        self.mesh.welded.mesh.faces.iter().flatten().copied().collect()
+    }
+
+    /// The generator's true labels (#F), for the sample frame only.
+    pub fn truth(&self) -> Option<Vec<u32>> {
+        self.truth.clone()
+    }
+
+    pub fn label_names(&self) -> Vec<String> {
+        self.label_names.clone()
+    }
+}
+
+/// Loads the mesh in `files` (name and bytes pairs, as dropped together): the first file in a
+/// mesh format is the mesh, the others are what a `.gltf` may refer to.
+#[wasm_bindgen]
+pub fn open_mesh(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<MeshHandle, JsError> {
+    let files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
+    let main = files
+        .iter()
+        .position(|(n, b)| MeshFormat::detect(n, b).is_some() && !n.to_ascii_lowercase().ends_with(".bin"))
+        .ok_or_else(|| JsError::new("none of the files is a mesh Lunette reads (glTF, GLB, OFF, OBJ, STL, PLY)"))?;
+    let (name, bytes) = &files[main];
+    let external = FileMap(files.iter().enumerate().filter(|(i, _)| *i != main).map(|(_, f)| f.clone()).collect());
+    let mesh = load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
+    Ok(MeshHandle { mesh, truth: None, label_names: default_label_names() })
+}
+
+/// The page's sample: a generated glasses frame at `resolution`, with its true labels.
+#[wasm_bindgen]
+pub fn sample_frame(resolution: usize) -> Result<MeshHandle, JsError> {
+    let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
+    let glb = crate::mesh::write_glb(&frame.mesh, None);
+    let mesh = load_mesh("sample-frame.glb", &glb, &crate::mesh::NoFiles, Default::default())
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(MeshHandle { mesh, truth: Some(frame.labels), label_names: frame.names })
+}
+
+fn default_label_names() -> Vec<String> {
+    ["tenon", "circle", "bridge"].map(String::from).to_vec()
+}

@@ -1,0 +1,21 @@
+//! The only place with `#[wasm_bindgen]`: a thin layer that turns core results into JS values
+//! and core errors into JS `Error` messages.
+
+mod cli;
+mod mesh;
+
+pub use cli::run_cli;
+pub use mesh::{open_mesh, sample_frame, MeshHandle};
+
+#[wasm_bindgen::prelude::wasm_bindgen(start)]
+fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        web_sys_log(&format!("lunette panicked: {info}"));
+    }));
+}
+
+#[wasm_bindgen::prelude::wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(js_namespace = console, js_name = error)]
+    fn web_sys_log(s: &str);
+}

@@ -1,0 +1,43 @@
+//! The synthetic frame is one closed manifold piece with every part present.
+
+mod common;
+use lunette::generate::{generate_frame, FrameParams};
+use lunette::mesh::{topology, write_glb};
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+#[test]
+fn frame_is_closed_connected_and_labelled() {
+    for temples in [false, true] {
+        let frame = generate_frame(&FrameParams { resolution: 90, temples, ..Default::default() });
+        let t = topology(&frame.mesh);
+        assert_eq!((t.components, t.boundary_edges, t.nonmanifold_edges), (1, 0, 0), "temples {temples}");
+        for label in 0..frame.names.len() as u32 {
+            let n = frame.labels.iter().filter(|&&l| l == label).count();
+            assert!(n > 50, "label {} has {n} faces", frame.names[label as usize]);
+        }
+        let volume: f64 = (0..frame.mesh.face_count())
+            .map(|f| {
+                let [a, b, c] = frame.mesh.corners(f);
+                (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0
+            })
+            .sum();
+        assert!(volume > 0.0, "faces wind outward");
+    }
+}
+
+#[test]
+fn faces_grow_with_resolution() {
+    let small = generate_frame(&FrameParams { resolution: 60, ..Default::default() }).mesh.face_count();
+    let large = generate_frame(&FrameParams { resolution: 120, ..Default::default() }).mesh.face_count();
+    assert!(large > 3 * small, "{small} → {large}");
+}
+
+#[test]
+fn glb_round_trip_keeps_the_mesh() {
+    let frame = generate_frame(&FrameParams { resolution: 60, ..Default::default() });
+    let glb = write_glb(&frame.mesh, None);
+    let back = common::load("f.glb", &glb);
+    assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
+    assert_eq!(back.welded.mesh.vertex_count(), frame.mesh.vertex_count());
+}
