@@ -8,3 +8,4 @@ pub mod cli;
 pub mod generate;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod spectral;

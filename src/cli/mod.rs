@@ -3,6 +3,9 @@
 
 mod args;
 mod info;
+mod memory;
+mod subdivide;
+mod spectrum;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -30,6 +33,12 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     };
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
+        Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
+        Command::Spectrum { mesh, k, out, vectors, timings, matrices } => {
+            let (out, vectors, matrices) = (out.as_deref(), vectors.as_deref(), matrices.as_deref());
+            let args = spectrum::SpectrumArgs { mesh: &mesh, k, out, vectors, timings, matrices };
+            spectrum::run(&args, io)
+        }
     };
     match result {
         Ok(()) => 0,

@@ -14,6 +14,7 @@ mod topology;
 pub(crate) mod trimesh;
 mod weld;
 mod write_glb;
+mod write_off;
 
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
@@ -23,3 +24,4 @@ pub use topology::{Topology, topology};
 pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};
 pub use write_glb::{write_glb, ExportLabel};
+pub use write_off::write_off;

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The benchmarks: the spectrum (native, wasm in Node, scipy's ARPACK), then the pipeline.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+cargo build --release --bin lunette
+mkdir -p bench/out
+if [ ! -x bench/.venv/bin/python ] || ! bench/.venv/bin/python -c 'import scipy' 2>/dev/null; then
+  if python3 -m venv bench/.venv && bench/.venv/bin/pip install -q scipy numpy; then
+    echo "bench: scipy installed in bench/.venv"
+  else
+    echo "bench: pip or venv unavailable: the scipy column is skipped"
+  fi
+fi
+node bench/spectrum.mjs "$@"
