@@ -3,9 +3,12 @@
 //! The core (`mesh`, `spectral`, `features`, `learn`, `segment`) is plain Rust; `web` holds the
 //! wasm-bindgen layer and `cli` the command line shared by the native and wasm builds.
 
+pub mod features;
+pub mod learn;
 pub mod mesh;
 pub mod cli;
 pub mod generate;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 pub mod spectral;
+pub mod segment;

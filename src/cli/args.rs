@@ -32,6 +32,45 @@ pub enum Command {
         #[arg(long, value_name = "PREFIX")]
         matrices: Option<String>,
     },
+    /// Label every face of MESH from seeded faces; writes one label per input face.
+    Segment {
+        mesh: String,
+        /// Seeds JSON: {"labels": [...], "seeds": [{"face": F, "label": L}]}.
+        #[arg(long)]
+        seeds: String,
+        /// default, report or random-walk.
+        #[arg(long, default_value = "default")]
+        method: String,
+        #[arg(long)]
+        out: String,
+        #[arg(long)]
+        timings: bool,
+    },
+    /// Generate a glasses frame (two rims, a bridge, two tenons) with its true labels.
+    Generate {
+        /// Grid cells across the frame; faces grow as about 0.7·N².
+        #[arg(long, default_value_t = 120)]
+        resolution: usize,
+        #[arg(long)]
+        temples: bool,
+        #[arg(long)]
+        out: String,
+        #[arg(long)]
+        labels_out: Option<String>,
+    },
+    /// Score the segmentation methods against human segmentations (PSB layout: off/, seg/).
+    Eval {
+        dir: String,
+        /// Methods to score, comma-separated.
+        #[arg(long, default_value = "default,report,random-walk", value_delimiter = ',')]
+        methods: Vec<String>,
+        /// Seed budgets PER:BORDER, comma-separated.
+        #[arg(long, default_value = "10:3,3:1", value_delimiter = ',')]
+        budgets: Vec<String>,
+        /// Only these model ids, comma-separated.
+        #[arg(long, value_delimiter = ',')]
+        models: Option<Vec<String>>,
+    },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {
         mesh: String,

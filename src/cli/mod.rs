@@ -2,6 +2,9 @@
 //! all file access goes through [`Io`], so both builds behave the same.
 
 mod args;
+mod eval;
+mod generate;
+mod segment;
 mod info;
 mod memory;
 mod subdivide;
@@ -33,6 +36,11 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     };
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
+        Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
+        Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
+        Command::Generate { resolution, temples, out, labels_out } => {
+            generate::run(resolution, temples, &out, labels_out.as_deref(), io)
+        }
         Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
         Command::Spectrum { mesh, k, out, vectors, timings, matrices } => {
             let (out, vectors, matrices) = (out.as_deref(), vectors.as_deref(), matrices.as_deref());
@@ -74,4 +82,16 @@ impl crate::mesh::ExternalFiles for Siblings<'_> {
         let dir = if self.dir.is_empty() { "." } else { self.dir };
         self.io.borrow_mut().list_dir(dir).unwrap_or_default()
     }
+}
+
+fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Option<&[String]>, io: &mut dyn Io) -> Result<(), String> {
+    let methods: Vec<crate::segment::Method> = methods.iter().map(|m| m.parse().map_err(|e| format!("{e}"))).collect::<Result<_, String>>()?;
+    let budgets: Vec<(usize, usize)> = budgets
+        .iter()
+        .map(|b| {
+            let (per, border) = b.split_once(':').ok_or_else(|| format!("budget '{b}' is not PER:BORDER"))?;
+            Ok((per.parse().map_err(|_| format!("bad budget '{b}'"))?, border.parse().map_err(|_| format!("bad budget '{b}'"))?))
+        })
+        .collect::<Result<_, String>>()?;
+    eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
 }

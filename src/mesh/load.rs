@@ -1,9 +1,11 @@
-use super::{read_mesh, ExternalFiles, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
+use super::{read_mesh, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
 
 /// A mesh as every later stage wants it: read, welded, with its topology.
 #[derive(Debug, Clone)]
 pub struct LoadedMesh {
     pub name: String,
+    /// The triangles as the file has them, in its face order.
+    pub input: TriMesh,
     pub welded: Welded,
     pub topology: Topology,
 }
@@ -33,10 +35,15 @@ pub fn load_mesh(
     let input = read_mesh(name, bytes, external, options)?;
     let welded = weld(&input)?;
     let topology = topology(&welded.mesh);
-    Ok(LoadedMesh { name: name.to_string(), welded, topology })
+    Ok(LoadedMesh { name: name.to_string(), input, welded, topology })
 }
 
 impl LoadedMesh {
+    /// Per-input-face values (#F_input) from per-welded-face `values` (#F).
+    pub fn to_input_faces<T: Copy>(&self, values: &[T], fallback: T) -> Vec<T> {
+        self.welded.to_input_faces(&self.input, values, fallback)
+    }
+
     pub fn summary(&self) -> MeshSummary {
         let mesh = &self.welded.mesh;
         MeshSummary {

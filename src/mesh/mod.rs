@@ -20,7 +20,7 @@ pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use load::{load_mesh, LoadedMesh, MeshSummary};
 pub use read::{read_mesh, MeshFormat, ReadOptions};
-pub use topology::{Topology, topology};
+pub use topology::{topology, Topology, NO_FACE};
 pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};
 pub use write_glb::{write_glb, ExportLabel};

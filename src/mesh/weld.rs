@@ -11,6 +11,8 @@ pub struct Welded {
     pub input_face: Vec<u32>,
     /// #F_input: the clean face of each input face, `None` where it was dropped.
     pub clean_face: Vec<Option<u32>>,
+    /// #V_input: the clean vertex each input vertex became, `u32::MAX` where none uses it.
+    pub clean_vertex: Vec<u32>,
 }
 
 impl Welded {
@@ -20,6 +22,31 @@ impl Welded {
 
     pub fn dropped_faces(&self) -> usize {
         self.clean_face.iter().filter(|f| f.is_none()).count()
+    }
+
+    /// Per-input-face values from per-clean-face `values`: a dropped face takes the value of a
+    /// clean face that shares one of its vertices (`fallback` when none does).
+    pub fn to_input_faces<T: Copy>(&self, input: &TriMesh, values: &[T], fallback: T) -> Vec<T> {
+        let mut face_at_vertex = vec![u32::MAX; self.mesh.vertex_count()];
+        for (f, face) in self.mesh.faces.iter().enumerate() {
+            for &v in face {
+                face_at_vertex[v as usize] = f as u32;
+            }
+        }
+        self.clean_face
+            .iter()
+            .enumerate()
+            .map(|(i, clean)| match clean {
+                Some(f) => values[*f as usize],
+                None => input.faces[i]
+                    .iter()
+                    .map(|&v| self.clean_vertex[v as usize])
+                    .filter(|&c| c != u32::MAX)
+                    .map(|c| face_at_vertex[c as usize])
+                    .find(|&f| f != u32::MAX)
+                    .map_or(fallback, |f| values[f as usize]),
+            })
+            .collect()
     }
 }
 
@@ -61,7 +88,8 @@ pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
     if mesh.faces.is_empty() {
         return Err(MeshError::Empty);
     }
-    Ok(Welded { mesh, input_face, clean_face })
+    let clean_vertex = merged.iter().map(|&r| used[r as usize]).collect();
+    Ok(Welded { mesh, input_face, clean_face, clean_vertex })
 }
 
 /// For each vertex, the index of the first vertex within `eps` of it (itself if none).

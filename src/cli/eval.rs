@@ -1,0 +1,81 @@
+use super::{load_mesh_file, Io};
+use crate::segment::{area_accuracy, simulate_seeds, Method, Segmenter};
+use crate::spectral::EigsOptions;
+
+pub struct EvalArgs<'a> {
+    pub dir: &'a str,
+    pub methods: &'a [Method],
+    /// (seeds per segment, of which on the border)
+    pub budgets: &'a [(usize, usize)],
+    pub models: Option<&'a [String]>,
+}
+
+/// Scores every method on every human segmentation under `dir` (PSB layout: off/ID.off,
+/// seg/ID/ID_K.seg) with a simulated user's seeds; prints the mean area accuracy per method and
+/// budget as a Markdown table, and one JSON line per segmentation on stderr.
+pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
+    let mut ids: Vec<String> = io
+        .list_dir(&format!("{}/off", args.dir))?
+        .into_iter()
+        .filter_map(|f| f.strip_suffix(".off").map(String::from))
+        .filter(|id| args.models.is_none_or(|m| m.contains(id)))
+        .collect();
+    ids.sort();
+    let cells = args.methods.len() * args.budgets.len();
+    let mut sums = vec![0.0; cells];
+    let mut count = 0usize;
+    for id in &ids {
+        let mesh = load_mesh_file(&format!("{}/off/{id}.off", args.dir), io)?;
+        let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
+        let seg_dir = format!("{}/seg/{id}", args.dir);
+        let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
+        segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));
+        for seg in segs {
+            let truth = read_truth(&segmenter, &io.read(&format!("{seg_dir}/{seg}"))?).map_err(|e| format!("{seg}: {e}"))?;
+            let classes = truth.iter().copied().max().unwrap_or(0) as usize + 1;
+            let mut line = serde_json::json!({"model": id, "segmentation": seg, "segments": classes});
+            for (b, &(per, border)) in args.budgets.iter().enumerate() {
+                let seeds = simulate_seeds(&segmenter.mesh.welded.mesh, &segmenter.graph, &truth, per, border);
+                for (m, &method) in args.methods.iter().enumerate() {
+                    let labels = segmenter.segment(&seeds, classes, method).map_err(|e| format!("{seg}: {e}"))?;
+                    let accuracy = area_accuracy(&labels, &truth, &segmenter.areas);
+                    sums[m * args.budgets.len() + b] += accuracy;
+                    line[format!("{}@{per}", method.name())] = serde_json::json!(accuracy);
+                }
+            }
+            count += 1;
+            io.stderr(&format!("{line}\n"));
+        }
+    }
+    io.stdout(&table(args, &sums, count));
+    Ok(())
+}
+
+/// Truth labels per welded face from a `.seg` text (one segment id per input face).
+fn read_truth(segmenter: &Segmenter, text: &[u8]) -> Result<Vec<u32>, String> {
+    let per_input: Vec<u32> = String::from_utf8_lossy(text)
+        .split_whitespace()
+        .map(|t| t.parse::<u32>().map_err(|_| format!("'{t}' is not a segment id")))
+        .collect::<Result<_, _>>()?;
+    let welded = &segmenter.mesh.welded;
+    if per_input.len() != welded.input_faces() {
+        return Err(format!("{} labels for {} faces", per_input.len(), welded.input_faces()));
+    }
+    Ok(welded.input_face.iter().map(|&f| per_input[f as usize]).collect())
+}
+
+fn table(args: &EvalArgs, sums: &[f64], count: usize) -> String {
+    let mut out = format!("Mean area accuracy over {count} human segmentations\n\n| method |");
+    for (per, border) in args.budgets {
+        out.push_str(&format!(" {per} seeds/segment ({border} on border) |"));
+    }
+    out.push_str(&format!("\n|---|{}\n", "---:|".repeat(args.budgets.len())));
+    for (m, method) in args.methods.iter().enumerate() {
+        out.push_str(&format!("| {} |", method.name()));
+        for b in 0..args.budgets.len() {
+            out.push_str(&format!(" {:.4} |", sums[m * args.budgets.len() + b] / count.max(1) as f64));
+        }
+        out.push('\n');
+    }
+    out
+}

@@ -1,0 +1,27 @@
+use super::{load_mesh_file, Io};
+use crate::segment::{Method, Seeds, Segmenter};
+use crate::spectral::EigsOptions;
+use web_time::Instant;
+
+/// Segments MESH from the seeds JSON and writes one label per input face (PSB `.seg`).
+pub fn run(mesh: &str, seeds: &str, method: &str, out: &str, timings: bool, io: &mut dyn Io) -> Result<(), String> {
+    let start = Instant::now();
+    let method: Method = method.parse().map_err(|e| format!("{e}"))?;
+    let text = io.read(seeds)?;
+    let seeds = Seeds::from_json(&String::from_utf8_lossy(&text)).map_err(|e| format!("{seeds}: {e}"))?;
+    let loaded = load_mesh_file(mesh, io)?;
+    let resolved = seeds.resolve(&loaded.welded.clean_face).map_err(|e| e.to_string())?;
+    let read = start.elapsed().as_secs_f64();
+    let segmenter = Segmenter::new(loaded, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{mesh}: {e}"))?;
+    let prepared = start.elapsed().as_secs_f64();
+    let labels = segmenter.segment(&resolved, seeds.labels.len(), method).map_err(|e| e.to_string())?;
+    let labelled = start.elapsed().as_secs_f64();
+    let per_input = segmenter.mesh.to_input_faces(&labels, 0);
+    let text: String = per_input.iter().map(|l| format!("{l}\n")).collect();
+    io.write(out, text.as_bytes())?;
+    if timings {
+        let json = serde_json::json!({"read": read, "spectrum": prepared - read, "segment": labelled - prepared, "total": start.elapsed().as_secs_f64()});
+        io.stderr(&format!("{json}\n"));
+    }
+    Ok(())
+}

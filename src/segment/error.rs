@@ -1,0 +1,23 @@
+use thiserror::Error;
+
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SegmentError {
+    #[error("seed {index} is on face {face}, but the mesh has {faces} faces")]
+    NoSuchFace { index: usize, face: usize, faces: usize },
+    #[error("seed {index} is on face {face}, which is degenerate (zero area) and was dropped")]
+    DroppedFace { index: usize, face: usize },
+    #[error("seed {index} has label {label}, but only {labels} labels are named")]
+    NoSuchLabel { index: usize, label: usize, labels: usize },
+    #[error("{0} labels: Lunette segments into 1 to 16 labels")]
+    LabelCount(usize),
+    #[error("no seeds: click at least one face of each part")]
+    NoSeeds,
+    #[error("seeds file: {0}")]
+    Format(String),
+    #[error("unknown method '{0}' (default, report, random-walk)")]
+    UnknownMethod(String),
+    #[error(transparent)]
+    Spectral(#[from] crate::spectral::SpectralError),
+    #[error("the face graph could not be factorised ({0})")]
+    Factorisation(String),
+}

@@ -1,0 +1,53 @@
+use crate::mesh::NO_FACE;
+use crate::mesh::trimesh::{cross, dot, norm, sub};
+use crate::mesh::{LoadedMesh, TriMesh};
+
+/// The dual graph of a mesh: faces joined across manifold edges, weighted by how smoothly the
+/// surface continues there (Lai et al. 2008), so that walks and labels stop at creases.
+#[derive(Debug, Clone)]
+pub struct FaceGraph {
+    /// #F lists of (neighbour face, weight).
+    pub neighbours: Vec<Vec<(u32, f64)>>,
+}
+
+/// Lai et al.'s weighting: bending across a convex edge costs a fifth of a concave one.
+pub const LAI_CONVEX_FACTOR: f64 = 0.2;
+/// Lunette's: parts of a frame meet at concave creases, so almost only concavity separates.
+/// Measured on PSB glasses 41 and 42 (`lunette eval`): 0.2 → 0.977 / 0.876 area accuracy
+/// at 10 / 3 seeds per segment, 0.05 → 0.983 / 0.906, 0.02 → 0.984 / 0.909, 0 → 0.984 / 0.897.
+pub const CREASE_CONVEX_FACTOR: f64 = 0.02;
+
+/// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral
+/// distance, η = 1 across concave edges and `convex_factor` across convex ones.
+pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
+    let m = &mesh.welded.mesh;
+    let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f)).collect();
+    let centroids = m.centroids();
+    let mut pairs: Vec<(u32, u32, f64)> = Vec::new();
+    for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
+        for &g in across {
+            if g != NO_FACE && (g as usize) > f {
+                let g = g as usize;
+                let cos = dot(normals[f], normals[g]).clamp(-1.0, 1.0);
+                let concave = dot(sub(centroids[g], centroids[f]), normals[f]) > 0.0;
+                let eta = if concave { 1.0 } else { convex_factor };
+                pairs.push((f as u32, g as u32, eta * (1.0 - cos)));
+            }
+        }
+    }
+    let mean = pairs.iter().map(|p| p.2).sum::<f64>() / pairs.len().max(1) as f64;
+    let mut neighbours = vec![Vec::new(); m.face_count()];
+    for (f, g, d) in pairs {
+        let w = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
+        neighbours[f as usize].push((g, w));
+        neighbours[g as usize].push((f, w));
+    }
+    FaceGraph { neighbours }
+}
+
+fn unit_normal(m: &TriMesh, f: usize) -> [f64; 3] {
+    let [a, b, c] = m.corners(f);
+    let n = cross(sub(b, a), sub(c, a));
+    let len = norm(n);
+    if len > 0.0 { n.map(|x| x / len) } else { [0.0; 3] }
+}
