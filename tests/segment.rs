@@ -74,21 +74,18 @@ fn mlp_gradients_match_finite_differences() {
     let model = Mlp::train(&x, &y, 3, &MlpOptions { hidden: 6, steps: 5, ..Default::default() });
     let xs = DMatrix::from_fn(7, 4, |r, c| (x[(r, c)] - model.mean[c]) * model.scale[c]);
     let g = model.gradients(&xs, &y, 1e-3);
+    let loss_at = |perturb: &dyn Fn(&mut Mlp)| {
+        let mut m = model.clone();
+        perturb(&mut m);
+        m.gradients(&xs, &y, 1e-3).loss
+    };
     let h = 1e-6;
     for (i, j) in [(0, 0), (2, 3), (3, 5)] {
-        let mut plus = model.clone();
-        plus.w1[(i, j)] += h;
-        let mut minus = model.clone();
-        minus.w1[(i, j)] -= h;
-        let numeric = (plus.gradients(&xs, &y, 1e-3).loss - minus.gradients(&xs, &y, 1e-3).loss) / (2.0 * h);
+        let numeric = (loss_at(&|m| m.w1[(i, j)] += h) - loss_at(&|m| m.w1[(i, j)] -= h)) / (2.0 * h);
         assert!((numeric - g.w1[(i, j)]).abs() < 1e-6, "w1[{i},{j}]: {numeric} vs {}", g.w1[(i, j)]);
     }
     for (i, j) in [(0, 0), (5, 2)] {
-        let mut plus = model.clone();
-        plus.w2[(i, j)] += h;
-        let mut minus = model.clone();
-        minus.w2[(i, j)] -= h;
-        let numeric = (plus.gradients(&xs, &y, 1e-3).loss - minus.gradients(&xs, &y, 1e-3).loss) / (2.0 * h);
+        let numeric = (loss_at(&|m| m.w2[(i, j)] += h) - loss_at(&|m| m.w2[(i, j)] -= h)) / (2.0 * h);
         assert!((numeric - g.w2[(i, j)]).abs() < 1e-6, "w2[{i},{j}]: {numeric} vs {}", g.w2[(i, j)]);
     }
 }
