@@ -55,7 +55,7 @@ impl LoadedMesh {
             dropped_faces: self.welded.dropped_faces(),
             boundary_edges: self.topology.boundary_edges,
             nonmanifold_edges: self.topology.nonmanifold_edges,
-            bbox: BoundingBox::of(&mesh.positions).expect("welded meshes have vertices"),
+            bbox: BoundingBox::of(&mesh.positions).unwrap_or(BoundingBox { min: [0.0; 3], max: [0.0; 3] }),
         }
     }
 }
