@@ -13,3 +13,4 @@ if [ ! -x bench/.venv/bin/python ] || ! bench/.venv/bin/python -c 'import scipy'
   fi
 fi
 node bench/spectrum.mjs "$@"
+node bench/segment.mjs

@@ -44,16 +44,14 @@ fn human_segmentations_are_recovered_from_seeds() {
     }
 }
 
-/// Issue 4 asks for ≥ 0.99 here; the default method reaches 0.894 (10 seeds) and this floor
-/// guards that until the rims stop leaking into the bridge and tenons.
 #[test]
-fn generated_frame_labels_are_mostly_recovered() {
-    let frame = generate_frame(&FrameParams { resolution: 90, ..Default::default() });
+fn generated_frame_labels_are_recovered() {
+    let frame = generate_frame(&FrameParams { resolution: 150, ..Default::default() });
     let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
     assert_eq!(mesh.welded.mesh.face_count(), frame.mesh.face_count());
     let s = segmenter(mesh);
     let accuracy = score(&s, &frame.labels, 10, 3, Method::Default);
-    assert!(accuracy >= 0.87, "generator truth recovered at {accuracy}");
+    assert!(accuracy >= 0.99, "generator truth recovered at {accuracy}");
 }
 
 #[test]

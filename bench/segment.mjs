@@ -1,0 +1,50 @@
+// Segmentation benchmark: a generated frame of about 57k faces, 10 seeds per part, labelled
+// by the native build and the wasm build in Node. "spectrum" is what a first Segment costs on
+// top of reading; "labelling" is what every later Segment costs (the spectrum is reused).
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const out = path.join(root, 'bench/out');
+const lunette = path.join(root, 'target/release/lunette');
+const RESOLUTION = 260;
+
+function run(cmd, args) {
+  const r = spawnSync(cmd, args, { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`${cmd} ${args.join(' ')} failed:\n${r.stderr}`);
+  return r;
+}
+
+fs.mkdirSync(out, { recursive: true });
+const mesh = path.join(out, `frame-${RESOLUTION}.glb`);
+const truthFile = path.join(out, `frame-${RESOLUTION}.seg`);
+run(lunette, ['generate', '--resolution', String(RESOLUTION), '--out', mesh, '--labels-out', truthFile]);
+const truth = fs.readFileSync(truthFile, 'utf8').trim().split('\n').map(Number);
+const seeds = [];
+for (const label of [0, 1, 2]) {
+  const faces = truth.flatMap((l, f) => (l === label ? [f] : []));
+  for (let k = 0; k < 10; k++) seeds.push({ face: faces[Math.floor((k * faces.length) / 10)], label });
+}
+const seedsFile = path.join(out, 'frame-seeds.json');
+fs.writeFileSync(seedsFile, JSON.stringify({ labels: ['tenon', 'circle', 'bridge'], seeds }));
+
+const rows = [];
+for (const [build, cmd, prefix] of [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]]) {
+  const labels = path.join(out, `frame-${build}.seg`);
+  const r = run(cmd, [...prefix, 'segment', mesh, '--seeds', seedsFile, '--out', labels, '--timings']);
+  const t = JSON.parse(r.stderr.trim().split('\n').pop());
+  const got = fs.readFileSync(labels, 'utf8').trim().split('\n').map(Number);
+  const accuracy = got.filter((l, f) => l === truth[f]).length / truth.length;
+  rows.push({ build, ...t, accuracy });
+}
+const lines = [
+  `Generated frame, resolution ${RESOLUTION}: ${truth.length} faces, ${seeds.length} seeds.`,
+  '',
+  '| build | read s | spectrum s | labelling (each re-segment) s | total s | face accuracy |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.build} | ${r.read.toFixed(2)} | ${r.spectrum.toFixed(2)} | ${r.segment.toFixed(3)} | ${r.total.toFixed(2)} | ${r.accuracy.toFixed(4)} |`),
+];
+fs.writeFileSync(path.join(out, 'segment.md'), lines.join('\n') + '\n');
+console.log(lines.join('\n'));
