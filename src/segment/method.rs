@@ -3,8 +3,9 @@ use super::SegmentError;
 /// How seeds become labels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// A random walk on a crease-aware face graph (only concave bends separate), then any
-    /// seedless island merged away. The best of everything measured so far (see README).
+    /// A random walk on a crease-aware face graph (only concave bends separate), walked again
+    /// from each label's most confident faces, then any seedless island merged away. The best
+    /// of everything measured so far (see README).
     Default,
     /// The 2017 report: an MLP on |φ| features, each face labelled on its own.
     Report,

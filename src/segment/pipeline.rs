@@ -7,6 +7,9 @@ use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
 use std::cell::OnceCell;
 
+/// The share of each label's faces that seed the default method's second walk.
+const CORE_FRACTION: f64 = 0.1;
+
 /// A mesh ready to segment: its spectrum, face graphs and features are computed once and
 /// reused by every segmentation (adding a seed and segmenting again is fast).
 pub struct Segmenter {
@@ -48,7 +51,13 @@ impl Segmenter {
                 argmax(&random_walk(graph, seeds, classes, None)?)
             }
             Method::Default => {
-                let mut labels = argmax(&random_walk(&self.graph, seeds, classes, None)?);
+                // A walk favours labels with many seeds nearby. Walking again from the most
+                // confident tenth of each label's faces evens that out, so borders settle on the
+                // creases between the cores (+1 point at 3 seeds per segment, see README).
+                let first = random_walk(&self.graph, seeds, classes, None)?;
+                let mut cores = confident_cores(&first, classes, CORE_FRACTION);
+                cores.extend_from_slice(seeds);
+                let mut labels = argmax(&random_walk(&self.graph, &cores, classes, None)?);
                 merge_seedless_regions(&self.graph, &mut labels, seeds);
                 labels
             }
@@ -62,6 +71,26 @@ impl Segmenter {
         let y: Vec<u32> = seeds.iter().map(|s| s.1).collect();
         Mlp::train(&x, &y, classes, &MlpOptions::default()).predict(features)
     }
+}
+
+/// Per label, the `fraction` of the faces the walk gives it where it is most confident.
+fn confident_cores(p: &DMatrix<f64>, classes: usize, fraction: f64) -> Vec<(usize, u32)> {
+    let labels = argmax(p);
+    let mut out = Vec::new();
+    for label in 0..classes as u32 {
+        let mut faces: Vec<(usize, f64)> = (0..labels.len())
+            .filter(|&f| labels[f] == label)
+            .map(|f| {
+                let row = p.row(f);
+                let second = (0..classes).filter(|&k| k != label as usize).map(|k| row[k]).fold(0.0, f64::max);
+                (f, row[label as usize] - second)
+            })
+            .collect();
+        faces.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        faces.truncate((faces.len() as f64 * fraction) as usize);
+        out.extend(faces.into_iter().map(|(f, _)| (f, label)));
+    }
+    out
 }
 
 /// The most probable label of each row.
