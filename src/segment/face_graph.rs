@@ -21,7 +21,8 @@ pub const CREASE_CONVEX_FACTOR: f64 = 0.02;
 /// distance, η = 1 across concave edges and `convex_factor` across convex ones.
 pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let m = &mesh.welded.mesh;
-    let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f)).collect();
+    let outward = outward_signs(mesh);
+    let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f).map(|c| c * outward[f])).collect();
     let centroids = m.centroids();
     let mut pairs: Vec<(u32, u32, f64)> = Vec::new();
     for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
@@ -35,7 +36,10 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
             }
         }
     }
-    let mean = pairs.iter().map(|p| p.2).sum::<f64>() / pairs.len().max(1) as f64;
+    // The scale is the mean over bent edges only: flat edges (d = 0, as between the pieces of
+    // a subdivided triangle) would otherwise make the same creases look sharper on a finer mesh.
+    let bent: Vec<f64> = pairs.iter().map(|p| p.2).filter(|&d| d > 1e-12).collect();
+    let mean = bent.iter().sum::<f64>() / bent.len().max(1) as f64;
     let mut neighbours = vec![Vec::new(); m.face_count()];
     for (f, g, d) in pairs {
         let w = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
@@ -50,4 +54,17 @@ fn unit_normal(m: &TriMesh, f: usize) -> [f64; 3] {
     let n = cross(sub(b, a), sub(c, a));
     let len = norm(n);
     if len > 0.0 { n.map(|x| x / len) } else { [0.0; 3] }
+}
+
+/// +1 for faces of pieces wound outward, −1 for pieces wound inward (a mirrored export): the
+/// sign of each connected piece's enclosed volume, so that concave means concave either way.
+fn outward_signs(mesh: &LoadedMesh) -> Vec<f64> {
+    let m = &mesh.welded.mesh;
+    let piece = |f: usize| mesh.topology.vertex_component[m.faces[f][0] as usize] as usize;
+    let mut volume = vec![0.0; mesh.topology.components];
+    for f in 0..m.face_count() {
+        let [a, b, c] = m.corners(f);
+        volume[piece(f)] += dot(a, cross(b, c)) / 6.0;
+    }
+    (0..m.face_count()).map(|f| if volume[piece(f)] < 0.0 { -1.0 } else { 1.0 }).collect()
 }

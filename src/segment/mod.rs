@@ -2,21 +2,27 @@
 //! clean-up, the cached pipeline, and the simulated user that `lunette eval` scores.
 
 mod accuracy;
+mod align;
 mod cleanup;
 mod error;
 mod face_graph;
 mod method;
+mod nearest;
 mod pipeline;
 mod random_walk;
 mod seeds;
 mod simulate_seeds;
+mod transfer;
 
 pub use accuracy::area_accuracy;
+pub use align::{align, Similarity};
 pub use cleanup::merge_seedless_regions;
 pub use error::SegmentError;
 pub use face_graph::{face_graph, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use method::Method;
+pub use nearest::PointIndex;
 pub use pipeline::Segmenter;
 pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds};
 pub use simulate_seeds::simulate_seeds;
+pub use transfer::{transfer_seeds, TransferRule};

@@ -1,0 +1,134 @@
+//! Rigid alignment with scale: normalise, try every principal-axis frame (signs and axis orders,
+//! mirrors included), refine each with point-to-plane ICP, keep the smallest residual.
+
+use crate::mesh::trimesh::{cross, norm, sub};
+use crate::mesh::TriMesh;
+use super::PointIndex;
+use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector3, Vector6};
+
+/// x ↦ scale·R·x + t, R orthogonal (a reflection when det R = −1).
+#[derive(Debug, Clone, Copy)]
+pub struct Similarity {
+    pub scale: f64,
+    pub rotation: Matrix3<f64>,
+    pub translation: Vector3<f64>,
+}
+
+impl Similarity {
+    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        let v = self.rotation * Vector3::from(p) * self.scale + self.translation;
+        [v.x, v.y, v.z]
+    }
+}
+
+/// Area-weighted face samples of a mesh: centroids and unit normals (at most `MAX_SAMPLES`).
+struct Samples {
+    points: Vec<Vector3<f64>>,
+    normals: Vec<Vector3<f64>>,
+}
+
+const MAX_SAMPLES: usize = 4000;
+const ICP_ITERATIONS: usize = 30;
+const COARSE_ITERATIONS: usize = 8;
+/// Coarse candidates refined in full: near-symmetric frames leave several close contenders.
+const FINALISTS: usize = 6;
+
+fn samples(mesh: &TriMesh) -> Samples {
+    let stride = mesh.face_count().div_ceil(MAX_SAMPLES).max(1);
+    let mut out = Samples { points: Vec::new(), normals: Vec::new() };
+    for f in (0..mesh.face_count()).step_by(stride) {
+        let [a, b, c] = mesh.corners(f);
+        let n = cross(sub(b, a), sub(c, a));
+        let len = norm(n);
+        if len > 0.0 {
+            out.points.push(Vector3::from(std::array::from_fn::<f64, 3, _>(|k| (a[k] + b[k] + c[k]) / 3.0)));
+            out.normals.push(Vector3::from(n) / len);
+        }
+    }
+    out
+}
+
+/// Centroid and RMS radius of points.
+fn frame(points: &[Vector3<f64>]) -> (Vector3<f64>, f64, Matrix3<f64>) {
+    let n = points.len().max(1) as f64;
+    let c = points.iter().sum::<Vector3<f64>>() / n;
+    let rms = (points.iter().map(|p| (p - c).norm_squared()).sum::<f64>() / n).sqrt().max(1e-300);
+    let cov = points.iter().map(|p| (p - c) * (p - c).transpose()).sum::<Matrix3<f64>>() / n;
+    let eig = SymmetricEigen::new(cov);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let axes = Matrix3::from_columns(&order.map(|i| eig.eigenvectors.column(i).into_owned()));
+    (c, rms, axes)
+}
+
+/// The similarity that brings `target` onto `template`, and its RMS point-to-plane residual
+/// relative to the template's size.
+pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
+    let (src, dst) = (samples(target), samples(template));
+    let (c_src, r_src, axes_src) = frame(&src.points);
+    let (c_dst, r_dst, axes_dst) = frame(&dst.points);
+    let scale = r_dst / r_src;
+    let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
+    // Every candidate gets a quick, coarse refinement; only the winner a full one.
+    let coarse = Samples {
+        points: src.points.iter().step_by(4).copied().collect(),
+        normals: src.normals.iter().step_by(4).copied().collect(),
+    };
+    let mut candidates: Vec<(Similarity, f64)> = Vec::new();
+    for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]] {
+        for signs in 0..8 {
+            let s = Matrix3::from_diagonal(&Vector3::from(std::array::from_fn::<f64, 3, _>(|k| if signs >> k & 1 == 1 { -1.0 } else { 1.0 })));
+            let p = Matrix3::from_columns(&perm.map(|i| axes_dst.column(i).into_owned()));
+            let rotation = p * s * axes_src.transpose();
+            let start = Similarity { scale, rotation, translation: c_dst - rotation * c_src * scale };
+            candidates.push(icp(start, &coarse, &dst, &tree, COARSE_ITERATIONS));
+        }
+    }
+    candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let (sim, residual) = candidates
+        .iter()
+        .take(FINALISTS)
+        .map(|&(start, _)| icp(start, &src, &dst, &tree, ICP_ITERATIONS))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("48 candidates were tried");
+    (sim, residual / r_dst)
+}
+
+/// Point-to-plane ICP from `start`; returns the refined transform and its RMS residual.
+fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, iterations: usize) -> (Similarity, f64) {
+    let mut sim = start;
+    let mut residual = f64::INFINITY;
+    for _ in 0..iterations {
+        let mut ata = Matrix6::<f64>::zeros();
+        let mut atb = Vector6::<f64>::zeros();
+        let mut sum = 0.0;
+        for p in &src.points {
+            let x = sim.rotation * p * sim.scale + sim.translation;
+            let nearest = tree.nearest([x.x, x.y, x.z]);
+            let (q, n) = (dst.points[nearest], dst.normals[nearest]);
+            let r = (x - q).dot(&n);
+            sum += r * r;
+            let row = Vector6::new(x.cross(&n).x, x.cross(&n).y, x.cross(&n).z, n.x, n.y, n.z);
+            ata += row * row.transpose();
+            atb -= row * r;
+        }
+        residual = (sum / src.points.len().max(1) as f64).sqrt();
+        let Some(step) = (ata + Matrix6::identity() * 1e-12).cholesky().map(|c| c.solve(&atb)) else { break };
+        let (w, t) = (Vector3::new(step[0], step[1], step[2]), Vector3::new(step[3], step[4], step[5]));
+        let delta = small_rotation(w);
+        sim = Similarity { scale: sim.scale, rotation: delta * sim.rotation, translation: delta * sim.translation + t };
+        if w.norm() < 1e-7 && t.norm() < 1e-9 {
+            break;
+        }
+    }
+    (sim, residual)
+}
+
+/// The rotation by the small angle vector w, orthonormalised.
+fn small_rotation(w: Vector3<f64>) -> Matrix3<f64> {
+    let angle = w.norm();
+    if angle < 1e-300 {
+        return Matrix3::identity();
+    }
+    nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(w), angle).into_inner()
+}
