@@ -48,3 +48,27 @@ const lines = [
 ];
 fs.writeFileSync(path.join(out, 'segment.md'), lines.join('\n') + '\n');
 console.log(lines.join('\n'));
+
+// Transfer: a resolution-150 frame with its true labels as the template, the 56k-face frame as
+// the target (native and wasm): align, carry seeds, segment.
+const template = path.join(out, 'frame-150.glb');
+const templateLabels = path.join(out, 'frame-150.seg');
+run(lunette, ['generate', '--resolution', '150', '--out', template, '--labels-out', templateLabels]);
+const transferRows = [];
+for (const [build, cmd, prefix] of [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]]) {
+  const labels = path.join(out, `transfer-${build}.seg`);
+  const r = run(cmd, [...prefix, 'transfer', '--source', template, '--source-labels', templateLabels, '--target', mesh, '--out', labels, '--timings']);
+  const t = JSON.parse(r.stderr.trim().split('\n').pop());
+  const got = fs.readFileSync(labels, 'utf8').trim().split('\n').map(Number);
+  transferRows.push({ build, ...t, accuracy: got.filter((l, f) => l === truth[f]).length / truth.length });
+}
+const transferLines = [
+  '',
+  `Transfer: template frame at resolution 150 with its true labels → the ${truth.length}-face frame.`,
+  '',
+  '| build | template s | target spectrum s | align + carry + segment s | total s | face accuracy |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...transferRows.map((r) => `| ${r.build} | ${r.source.toFixed(2)} | ${r.target_spectrum.toFixed(2)} | ${r.transfer_and_segment.toFixed(2)} | ${r.total.toFixed(2)} | ${r.accuracy.toFixed(4)} |`),
+];
+fs.appendFileSync(path.join(out, 'segment.md'), transferLines.join('\n') + '\n');
+console.log(transferLines.join('\n'));

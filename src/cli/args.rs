@@ -58,6 +58,47 @@ pub enum Command {
         #[arg(long)]
         labels_out: Option<String>,
     },
+    /// Label TARGET from a labelled (or seeded) SOURCE: align, carry seeds over, segment.
+    Transfer {
+        #[arg(long)]
+        source: String,
+        /// The source's labels, one per input face (.seg).
+        #[arg(long)]
+        source_labels: Option<String>,
+        /// Or the source's seeds (JSON), segmented first.
+        #[arg(long)]
+        source_seeds: Option<String>,
+        #[arg(long)]
+        target: String,
+        #[arg(long)]
+        out: String,
+        /// nearest (face centroid) or eigen (best |φ1..3| match among the 150 nearest).
+        #[arg(long, default_value = "nearest")]
+        rule: String,
+        #[arg(long)]
+        timings: bool,
+    },
+    /// Train a model on labelled meshes (HKS features, the report's Method 2).
+    Train {
+        #[arg(long = "mesh", required = true)]
+        meshes: Vec<String>,
+        /// One .seg per --mesh, in the same order.
+        #[arg(long = "labels", required = true)]
+        labels: Vec<String>,
+        /// Label names, comma-separated.
+        #[arg(long, value_delimiter = ',')]
+        names: Option<Vec<String>>,
+        #[arg(long)]
+        out: String,
+    },
+    /// Label a mesh with a trained model.
+    Apply {
+        #[arg(long)]
+        model: String,
+        mesh: String,
+        #[arg(long)]
+        out: String,
+    },
     /// Score the segmentation methods against human segmentations (PSB layout: off/, seg/).
     Eval {
         dir: String,

@@ -1,4 +1,4 @@
-use super::{load_mesh_file, Io};
+use super::{load_mesh_file, read_labels, Io};
 use crate::segment::{area_accuracy, simulate_seeds, Method, Segmenter};
 use crate::spectral::EigsOptions;
 
@@ -31,7 +31,7 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
         let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
         segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));
         for seg in segs {
-            let truth = read_truth(&segmenter, &io.read(&format!("{seg_dir}/{seg}"))?).map_err(|e| format!("{seg}: {e}"))?;
+            let truth = read_labels(&segmenter, &format!("{seg_dir}/{seg}"), io)?;
             let classes = truth.iter().copied().max().unwrap_or(0) as usize + 1;
             let mut line = serde_json::json!({"model": id, "segmentation": seg, "segments": classes});
             for (b, &(per, border)) in args.budgets.iter().enumerate() {
@@ -49,19 +49,6 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
     }
     io.stdout(&table(args, &sums, count));
     Ok(())
-}
-
-/// Truth labels per welded face from a `.seg` text (one segment id per input face).
-fn read_truth(segmenter: &Segmenter, text: &[u8]) -> Result<Vec<u32>, String> {
-    let per_input: Vec<u32> = String::from_utf8_lossy(text)
-        .split_whitespace()
-        .map(|t| t.parse::<u32>().map_err(|_| format!("'{t}' is not a segment id")))
-        .collect::<Result<_, _>>()?;
-    let welded = &segmenter.mesh.welded;
-    if per_input.len() != welded.input_faces() {
-        return Err(format!("{} labels for {} faces", per_input.len(), welded.input_faces()));
-    }
-    Ok(welded.input_face.iter().map(|&f| per_input[f as usize]).collect())
 }
 
 fn table(args: &EvalArgs, sums: &[f64], count: usize) -> String {

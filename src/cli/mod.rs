@@ -8,6 +8,7 @@ mod segment;
 mod info;
 mod memory;
 mod subdivide;
+mod transfer;
 mod spectrum;
 
 use args::{Cli, Command};
@@ -41,6 +42,13 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
+        Command::Transfer { source, source_labels, source_seeds, target, out, rule, timings } => {
+            let (source_labels, source_seeds) = (source_labels.as_deref(), source_seeds.as_deref());
+            let args = transfer::TransferArgs { source: &source, source_labels, source_seeds, target: &target, out: &out, rule: &rule, timings };
+            transfer::run(&args, io)
+        }
+        Command::Train { meshes, labels, names, out } => transfer::train(&meshes, &labels, names.as_deref(), &out, io),
+        Command::Apply { model, mesh, out } => transfer::apply(&model, &mesh, &out, io),
         Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
         Command::Spectrum { mesh, k, out, vectors, timings, matrices } => {
             let (out, vectors, matrices) = (out.as_deref(), vectors.as_deref(), matrices.as_deref());
@@ -94,4 +102,27 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
         })
         .collect::<Result<_, String>>()?;
     eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
+}
+
+/// Labels per welded face from a `.seg` file (one label per input face).
+pub(crate) fn read_labels(s: &crate::segment::Segmenter, path: &str, io: &mut dyn Io) -> Result<Vec<u32>, String> {
+    let text = io.read(path)?;
+    let per_input: Vec<u32> = String::from_utf8_lossy(&text)
+        .split_whitespace()
+        .map(|t| t.parse::<u32>().map_err(|_| format!("{path}: '{t}' is not a label")))
+        .collect::<Result<_, _>>()?;
+    let welded = &s.mesh.welded;
+    if per_input.len() != welded.input_faces() {
+        return Err(format!("{path}: {} labels for {} faces", per_input.len(), welded.input_faces()));
+    }
+    if per_input.iter().any(|&l| l as usize >= crate::segment::MAX_LABELS) {
+        return Err(format!("{path}: labels must be below {}", crate::segment::MAX_LABELS));
+    }
+    Ok(welded.input_face.iter().map(|&f| per_input[f as usize]).collect())
+}
+
+/// Writes per-welded-face `labels` as a `.seg`: one label per input face, input order.
+pub(crate) fn write_labels(s: &crate::segment::Segmenter, labels: &[u32], path: &str, io: &mut dyn Io) -> Result<(), String> {
+    let text: String = s.mesh.to_input_faces(labels, 0).iter().map(|l| format!("{l}\n")).collect();
+    io.write(path, text.as_bytes())
 }

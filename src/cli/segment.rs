@@ -1,4 +1,4 @@
-use super::{load_mesh_file, Io};
+use super::{load_mesh_file, write_labels, Io};
 use crate::segment::{Method, Seeds, Segmenter};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
@@ -16,9 +16,7 @@ pub fn run(mesh: &str, seeds: &str, method: &str, out: &str, timings: bool, io: 
     let prepared = start.elapsed().as_secs_f64();
     let labels = segmenter.segment(&resolved, seeds.labels.len(), method).map_err(|e| e.to_string())?;
     let labelled = start.elapsed().as_secs_f64();
-    let per_input = segmenter.mesh.to_input_faces(&labels, 0);
-    let text: String = per_input.iter().map(|l| format!("{l}\n")).collect();
-    io.write(out, text.as_bytes())?;
+    write_labels(&segmenter, &labels, out, io)?;
     if timings {
         let json = serde_json::json!({"read": read, "spectrum": prepared - read, "segment": labelled - prepared, "total": start.elapsed().as_secs_f64()});
         io.stderr(&format!("{json}\n"));

@@ -55,13 +55,19 @@ impl Segmenter {
                 // confident tenth of each label's faces evens that out, so borders settle on the
                 // creases between the cores (+1 point at 3 seeds per segment, see README).
                 let first = random_walk(&self.graph, seeds, classes, None)?;
-                let mut cores = confident_cores(&first, classes, CORE_FRACTION);
-                cores.extend_from_slice(seeds);
-                let mut labels = argmax(&random_walk(&self.graph, &cores, classes, None)?);
-                merge_seedless_regions(&self.graph, &mut labels, seeds);
-                labels
+                self.walk_from_cores(&first, seeds, classes)?
             }
         };
+        Ok(labels)
+    }
+
+    /// Labels (#F) from per-face label probabilities `p` (#F×K): a crease-aware walk from each
+    /// label's most confident faces and `seeds`, then seedless islands merged away.
+    pub fn walk_from_cores(&self, p: &DMatrix<f64>, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        let mut cores = confident_cores(p, classes, CORE_FRACTION);
+        cores.extend_from_slice(seeds);
+        let mut labels = argmax(&random_walk(&self.graph, &cores, classes, None)?);
+        merge_seedless_regions(&self.graph, &mut labels, &cores);
         Ok(labels)
     }
 
