@@ -9,6 +9,8 @@ pub mod mesh;
 pub mod cli;
 pub mod generate;
 #[cfg(target_arch = "wasm32")]
+pub mod render;
+#[cfg(target_arch = "wasm32")]
 pub mod web;
 pub mod spectral;
 pub mod segment;

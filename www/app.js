@@ -1,28 +1,146 @@
-// The page: loads the wasm core, opens the sample frame, and opens whatever the user drops.
-import init, { open_mesh, sample_frame } from './pkg/lunette.js';
+// The page: the wasm core renders the mesh (wgpu on WebGL2), the user seeds faces, a worker
+// segments, and the result colours the mesh. Nothing leaves the page.
+import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 
 const SAMPLE_RESOLUTION = 120;
+const PALETTE = [[217, 95, 2], [27, 158, 119], [117, 112, 179], [231, 41, 138], [102, 166, 30], [230, 171, 2], [166, 118, 29], [31, 120, 180], [227, 26, 28]];
+const GREY = [185, 185, 185];
 const $ = (selector) => document.querySelector(selector);
-let current = null;
 
-function say(text) {
-  $('#status').textContent = text;
+const state = {
+  view: null, mesh: null, centroids: null, areas: null,
+  labels: ['tenon', 'circle', 'bridge'], current: 0,
+  seeds: new Map(), result: null, worker: null, workerReady: false, source: null,
+};
+
+function say(text) { $('#status').textContent = text; }
+function warn(text) { const a = $('#alert'); a.textContent = text; a.hidden = !text; }
+
+function colourOf(label, strength) {
+  const c = PALETTE[label % PALETTE.length];
+  return c.map((v, k) => Math.round(GREY[k] + (v - GREY[k]) * strength));
 }
 
-function warn(text) {
-  const alert = $('#alert');
-  alert.textContent = text;
-  alert.hidden = !text;
+function paint() {
+  if (!state.mesh) return;
+  const n = state.mesh.face_count();
+  const rgb = new Uint8Array(n * 3);
+  for (let f = 0; f < n; f++) {
+    const c = state.result ? colourOf(state.result[f], 0.55) : GREY;
+    rgb.set(c, f * 3);
+  }
+  for (const [face, label] of state.seeds) rgb.set(colourOf(label, 1.15).map((v) => Math.min(255, v)), face * 3);
+  state.view.set_face_colors(rgb);
+  draw();
 }
 
-function show(mesh) {
-  current?.free();
-  current = mesh;
+let frameRequested = false;
+function draw() {
+  if (frameRequested || !state.view) return;
+  frameRequested = true;
+  requestAnimationFrame(() => { frameRequested = false; state.view.render(); });
+}
+
+function renderPalette() {
+  const list = $('#palette');
+  list.replaceChildren(...state.labels.map((name, i) => {
+    const li = document.createElement('li');
+    li.setAttribute('role', 'radio');
+    li.setAttribute('aria-checked', String(i === state.current));
+    li.tabIndex = 0;
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = `rgb(${PALETTE[i % PALETTE.length].join(',')})`;
+    const text = document.createElement('span');
+    text.textContent = `${i + 1}. ${name}`;
+    li.append(swatch, text);
+    li.addEventListener('click', () => { state.current = i; renderPalette(); });
+    return li;
+  }));
+}
+
+function renderResult() {
+  const body = $('#result tbody');
+  if (!state.result || !state.areas) { body.replaceChildren(); return; }
+  const faces = new Array(state.labels.length).fill(0);
+  const area = new Array(state.labels.length).fill(0);
+  let total = 0;
+  state.result.forEach((l, f) => { faces[l] += 1; area[l] += state.areas[f]; total += state.areas[f]; });
+  body.replaceChildren(...state.labels.map((name, i) => {
+    const tr = document.createElement('tr');
+    for (const v of [name, faces[i].toLocaleString('en-US'), `${(100 * area[i] / total).toFixed(1)} %`]) {
+      const td = document.createElement('td'); td.textContent = v; tr.append(td);
+    }
+    return tr;
+  }));
+}
+
+function showStats(mesh) {
   const summary = mesh.summary();
   for (const cell of document.querySelectorAll('[data-stat]')) {
     const value = summary[cell.dataset.stat];
     cell.textContent = typeof value === 'number' ? value.toLocaleString('en-US') : String(value);
   }
+}
+
+function setProgress(stage, fraction) {
+  const bar = $('#progress');
+  bar.hidden = stage === null;
+  if (stage === null) return;
+  $('#progress-stage').textContent = stage;
+  $('#progress-fill').style.width = `${Math.round(fraction * 100)}%`;
+  bar.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
+}
+
+function startWorker() {
+  state.worker?.terminate();
+  state.workerReady = false;
+  state.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  state.worker.onmessage = ({ data }) => {
+    if (data.type === 'progress') setProgress(data.stage, data.fraction);
+    else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
+    else if (data.type === 'labels') {
+      state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      renderResult(); paint(); say('Segmented.');
+    } else if (data.type === 'error') { setProgress(null); $('#cancel').hidden = true; warn(data.message); }
+  };
+  state.worker.onerror = (e) => { warn(`The segmentation worker failed: ${e.message}`); setProgress(null); };
+  if (state.source) state.worker.postMessage(state.source);
+}
+
+function show(mesh, source) {
+  state.mesh?.free();
+  state.mesh = mesh;
+  state.centroids = mesh.centroids();
+  state.seeds.clear();
+  state.result = null;
+  state.source = source;
+  state.view.set_mesh(mesh);
+  showStats(mesh);
+  renderResult();
+  paint();
+  startWorker();
+}
+
+function segment() {
+  if (state.seeds.size === 0) { warn('Seed at least one face of each part first.'); return; }
+  warn('');
+  if (!state.workerReady) { state.pending = true; setProgress('spectrum', 0); $('#cancel').hidden = false; return; }
+  state.pending = false;
+  $('#cancel').hidden = false;
+  const faces = [...state.seeds.keys()];
+  state.worker.postMessage({ type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value });
+}
+
+function exportLabels() {
+  if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
+  const seg = state.mesh.labels_to_seg(state.result);
+  const name = (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/, '');
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(new Blob([seg], { type: 'text/plain' }));
+  link.download = `${name}.seg`;
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(link.href), 1000);
 }
 
 async function openFiles(fileList) {
@@ -31,9 +149,11 @@ async function openFiles(fileList) {
   say(`Reading ${files.map((f) => f.name).join(', ')}…`);
   try {
     const contents = await Promise.all(files.map(async (f) => new Uint8Array(await f.arrayBuffer())));
-    show(open_mesh(files.map((f) => f.name), contents));
+    const names = files.map((f) => f.name);
+    const mesh = open_mesh(names, contents);
+    show(mesh, { type: 'open', names, contents });
     warn('');
-    say(`Opened ${files[0].name}.`);
+    say(`Opened ${mesh.summary().file}.`);
   } catch (error) {
     // The mesh already on screen stays: a bad file must not cost the user their work.
     warn(`Could not open the file: ${error.message ?? error}`);
@@ -41,35 +161,94 @@ async function openFiles(fileList) {
   }
 }
 
-function wireFileInputs() {
+async function pickAt(event) {
+  const canvas = $('#view');
+  const rect = canvas.getBoundingClientRect();
+  const x = Math.floor((event.clientX - rect.left) * canvas.width / rect.width);
+  const y = Math.floor((event.clientY - rect.top) * canvas.height / rect.height);
+  return state.view.pick(x, y);
+}
+
+function wireCanvas() {
+  const canvas = $('#view');
+  let drag = null;
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY, moved: false, button: e.button, shift: e.shiftKey }; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('pointermove', (e) => {
+    if (!drag) return;
+    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    if (!drag.moved && Math.hypot(dx, dy) < 4) return;
+    drag.moved = true;
+    if (drag.shift || drag.button === 1) state.view.pan(dx, dy); else if (drag.button === 0) state.view.orbit(dx, dy);
+    drag.x = e.clientX; drag.y = e.clientY;
+    draw();
+  });
+  canvas.addEventListener('pointerup', async (e) => {
+    const d = drag; drag = null;
+    if (!d || d.moved) return;
+    const label = state.current; // the label chosen when clicking, whatever happens meanwhile
+    const face = await pickAt(e);
+    if (face < 0) return;
+    if (e.altKey || d.button === 2) state.seeds.delete(face); else state.seeds.set(face, label);
+    paint();
+  });
+  canvas.addEventListener('wheel', (e) => { e.preventDefault(); state.view.zoom(Math.exp(e.deltaY * 0.001)); draw(); }, { passive: false });
+  const resize = () => {
+    const dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    state.view?.resize(canvas.width, canvas.height);
+    draw();
+  };
+  new ResizeObserver(resize).observe(canvas);
+  resize();
+}
+
+function wireControls() {
   const input = $('#file');
   $('#open').addEventListener('click', () => input.click());
-  input.addEventListener('change', () => {
-    openFiles(input.files);
-    input.value = '';
+  input.addEventListener('change', () => { openFiles(input.files); input.value = ''; });
+  $('#frame').addEventListener('click', () => { state.view.frame_model(); draw(); });
+  $('#segment').addEventListener('click', segment);
+  $('#cancel').addEventListener('click', () => { startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.'); });
+  $('#export-labels').addEventListener('click', exportLabels);
+  $('#clear').addEventListener('click', () => { state.seeds.clear(); paint(); });
+  window.addEventListener('keydown', (e) => {
+    const n = Number(e.key);
+    if (n >= 1 && n <= state.labels.length && !e.target.closest('input, select')) { state.current = n - 1; renderPalette(); }
   });
-  window.addEventListener('dragover', (e) => {
-    e.preventDefault();
-    document.body.classList.add('dragging');
-  });
+  window.addEventListener('dragover', (e) => { e.preventDefault(); document.body.classList.add('dragging'); });
   window.addEventListener('dragleave', () => document.body.classList.remove('dragging'));
-  window.addEventListener('drop', (e) => {
-    e.preventDefault();
-    document.body.classList.remove('dragging');
-    openFiles(e.dataTransfer.files);
-  });
+  window.addEventListener('drop', (e) => { e.preventDefault(); document.body.classList.remove('dragging'); openFiles(e.dataTransfer.files); });
 }
 
 async function main() {
-  wireFileInputs();
+  wireControls();
+  renderPalette();
   say('Loading…');
   try {
     await init();
-    show(sample_frame(SAMPLE_RESOLUTION));
+    const canvas = $('#view');
+    canvas.width = Math.max(1, canvas.clientWidth * (window.devicePixelRatio || 1));
+    canvas.height = Math.max(1, canvas.clientHeight * (window.devicePixelRatio || 1));
+    state.view = await View.create(canvas);
+    wireCanvas();
+    show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
     say('Sample frame loaded.');
   } catch (error) {
     warn(`Lunette could not start: ${error.message ?? error}`);
   }
 }
+
+// For tests and scripts: where a face is on screen (CSS pixels), and the current state.
+window.lunette = {
+  screenPointOf(face) {
+    const c = state.centroids, canvas = $('#view'), rect = canvas.getBoundingClientRect();
+    const [u, v] = state.view.project(c[3 * face], c[3 * face + 1], c[3 * face + 2]);
+    return { x: rect.left + u * rect.width, y: rect.top + v * rect.height };
+  },
+  seeds: () => [...state.seeds.entries()],
+  result: () => state.result && [...state.result],
+};
 
 main();

@@ -35,6 +35,26 @@ impl MeshHandle {
     pub fn label_names(&self) -> Vec<String> {
         self.label_names.clone()
     }
+
+    /// #F×3 face centroids of the welded mesh, flattened.
+    pub fn centroids(&self) -> Vec<f32> {
+        self.mesh.welded.mesh.centroids().iter().flatten().map(|&c| c as f32).collect()
+    }
+
+    pub fn face_count(&self) -> usize {
+        self.mesh.welded.mesh.face_count()
+    }
+
+    /// Welded-face labels (#F) as one label per input face, the `.seg` text.
+    pub fn labels_to_seg(&self, labels: &[u32]) -> String {
+        self.mesh.to_input_faces(labels, 0).iter().map(|l| format!("{l}\n")).collect()
+    }
+}
+
+impl MeshHandle {
+    pub(crate) fn welded(&self) -> &crate::mesh::TriMesh {
+        &self.mesh.welded.mesh
+    }
 }
 
 /// Loads the mesh in `files` (name and bytes pairs, as dropped together): the first file in a

@@ -16,6 +16,43 @@ before(async () => {
 after(async () => session?.close());
 
 const stat = (name) => session.page.locator(`[data-stat="${name}"]`);
+/** Decodes the RGBA pixels of a PNG screenshot (8-bit RGBA or RGB, non-interlaced). */
+function decodePng(buffer) {
+  const zlib = require('node:zlib');
+  let offset = 8;
+  let width = 0, height = 0, channels = 4;
+  const idat = [];
+  while (offset < buffer.length) {
+    const length = buffer.readUInt32BE(offset);
+    const type = buffer.toString('ascii', offset + 4, offset + 8);
+    const data = buffer.subarray(offset + 8, offset + 8 + length);
+    if (type === 'IHDR') { width = data.readUInt32BE(0); height = data.readUInt32BE(4); channels = data[9] === 6 ? 4 : 3; }
+    if (type === 'IDAT') idat.push(data);
+    offset += 12 + length;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const pixels = new Uint8Array(width * height * 4);
+  const previous = new Uint8Array(stride);
+  const line = new Uint8Array(stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    for (let i = 0; i < stride; i++) {
+      const x = raw[y * (stride + 1) + 1 + i];
+      const a = i >= channels ? line[i - channels] : 0, b = previous[i], c = i >= channels ? previous[i - channels] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const predictor = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][filter];
+      line[i] = (x + predictor) & 255;
+    }
+    for (let i = 0; i < width; i++) {
+      for (let k = 0; k < 3; k++) pixels[4 * (y * width + i) + k] = line[i * channels + k];
+      pixels[4 * (y * width + i) + 3] = 255;
+    }
+    previous.set(line);
+  }
+  return { width, height, pixels };
+}
+
 const number = async (name) => Number((await stat(name).textContent()).replace(/,/g, ''));
 
 test('the sample frame is loaded and its counts are shown', async () => {
@@ -24,6 +61,66 @@ test('the sample frame is loaded and its counts are shown', async () => {
   assert.equal(await number('faces'), expected.faces);
   assert.equal(await number('vertices'), expected.vertices);
   assert.equal(await number('components'), 1);
+});
+
+test('the sample frame is drawn: the canvas shows its silhouette', async () => {
+  await session.page.waitForTimeout(500);
+  const png = await session.page.locator('#view').screenshot();
+  const { width, height, pixels } = decodePng(png);
+  const background = pixels.slice(0, 3);
+  let differing = 0;
+  for (let i = 0; i < width * height; i++) {
+    const d = Math.abs(pixels[4 * i] - background[0]) + Math.abs(pixels[4 * i + 1] - background[1]) + Math.abs(pixels[4 * i + 2] - background[2]);
+    if (d > 30) differing++;
+  }
+  const share = differing / (width * height);
+  assert.ok(share > 0.05 && share < 0.6, `frame covers ${(100 * share).toFixed(1)} % of the canvas`);
+});
+
+test('clicking faces of each part, then Segment, labels the sample like its truth', async () => {
+  const { page } = session;
+  const sample = core.sample_frame(120);
+  const truth = sample.truth();
+  const [p, ix] = [sample.positions(), sample.indices()];
+  // Faces turned towards the camera (which looks along −z, from slightly above) are visible;
+  // after orbiting half a turn, those facing +z are.
+  const facing = (f, side) => {
+    const c = [0, 1, 2].map((k) => [0, 1, 2].map((a) => p[3 * ix[3 * f + k] + a]));
+    const u = c[1].map((v, a) => v - c[0][a]), w = c[2].map((v, a) => v - c[0][a]);
+    const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    return (side * n[2]) / Math.hypot(...n) > 0.8;
+  };
+  const seedVisible = async (side) => {
+    for (const label of [0, 1, 2]) {
+      await page.keyboard.press(String(label + 1));
+      const faces = [...truth.keys()].filter((f) => truth[f] === label && facing(f, side));
+      for (let k = 0; k < 6; k++) {
+        const face = faces[Math.floor(((k + 0.5) * faces.length) / 6)];
+        const { x, y } = await page.evaluate((f) => window.lunette.screenPointOf(f), face);
+        await page.mouse.click(x, y);
+      }
+    }
+  };
+  await seedVisible(1);
+  // Orbit half a turn (0.008 rad per pixel), as a user does to reach the back of the frame.
+  await page.mouse.move(300, 650);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) await page.mouse.move(300 + (i * Math.PI) / 0.008 / 20, 650);
+  await page.mouse.up();
+  await seedVisible(-1);
+  await page.waitForFunction(() => window.lunette.seeds().length >= 20);
+  const seeds = await page.evaluate(() => window.lunette.seeds());
+  const right = seeds.filter(([f, l]) => truth[f] === l).length;
+  assert.ok(right / seeds.length > 0.8, `${right} of ${seeds.length} clicked seeds on their part`);
+  await page.getByRole('button', { name: 'Segment' }).click();
+  await page.getByRole('status').filter({ hasText: 'Segmented' }).waitFor({ timeout: 60000 });
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Export labels' }).click();
+  const file = await (await download).path();
+  const labels = (await import('node:fs')).readFileSync(file, 'utf8').trim().split('\n').map(Number);
+  assert.equal(labels.length, truth.length);
+  const accuracy = labels.filter((l, f) => l === truth[f]).length / truth.length;
+  assert.ok(accuracy >= 0.97, `exported labels match the generator's truth at ${accuracy.toFixed(4)}`);
 });
 
 test('opening 41.glb shows its counts', async () => {
@@ -55,5 +152,5 @@ test('a broken file shows an error and keeps the mesh on screen', async () => {
 test('no request left the page origin and nothing threw', async () => {
   const foreign = session.requests.filter((u) => !u.startsWith(session.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
-  assert.deepEqual(session.errors, []);
+  assert.deepEqual(session.errors, [], session.errors.join('\n'));
 });

@@ -1,0 +1,63 @@
+use crate::generate::{generate_frame, FrameParams};
+use crate::mesh::{load_mesh, FileMap, MeshFormat, NoFiles};
+use crate::segment::{Method, Segmenter};
+use crate::spectral::EigsOptions;
+use wasm_bindgen::prelude::*;
+
+/// A mesh prepared for segmentation in the page's worker: the spectrum is computed once, every
+/// Segment afterwards reuses it.
+#[wasm_bindgen]
+pub struct SegmentSession {
+    segmenter: Segmenter,
+}
+
+fn prepare(mesh: crate::mesh::LoadedMesh, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
+    let mut report = |p: crate::spectral::Progress| {
+        let _ = progress.call2(&JsValue::NULL, &JsValue::from(p.stage), &JsValue::from(p.fraction));
+        true
+    };
+    let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut report).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(SegmentSession { segmenter })
+}
+
+#[wasm_bindgen]
+impl SegmentSession {
+    /// Loads and prepares the mesh in `files` (as `open_mesh`); `progress(stage, fraction)`.
+    pub fn open(names: Vec<String>, contents: Vec<js_sys::Uint8Array>, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
+        let files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
+        let main = files
+            .iter()
+            .position(|(n, b)| MeshFormat::detect(n, b).is_some() && !n.to_ascii_lowercase().ends_with(".bin"))
+            .ok_or_else(|| JsError::new("no mesh among the files"))?;
+        let (name, bytes) = &files[main];
+        let external = FileMap(files.iter().enumerate().filter(|(i, _)| *i != main).map(|(_, f)| f.clone()).collect());
+        let mesh = load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
+        prepare(mesh, progress)
+    }
+
+    /// Prepares the page's sample frame (the same mesh `sample_frame` returns).
+    pub fn sample(resolution: usize, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
+        let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
+        let glb = crate::mesh::write_glb(&frame.mesh, None);
+        let mesh = load_mesh("sample-frame.glb", &glb, &NoFiles, Default::default()).map_err(|e| JsError::new(&e.to_string()))?;
+        prepare(mesh, progress)
+    }
+
+    /// Labels for every welded face from `faces[i]` seeded with `labels[i]`, over `classes`.
+    pub fn segment(&self, faces: Vec<u32>, labels: Vec<u32>, classes: usize, method: &str) -> Result<Vec<u32>, JsError> {
+        let method: Method = method.parse().map_err(|e: crate::segment::SegmentError| JsError::new(&e.to_string()))?;
+        let n = self.segmenter.areas.len();
+        let seeds: Vec<(usize, u32)> = faces
+            .iter()
+            .zip(&labels)
+            .filter(|(&f, &l)| (f as usize) < n && (l as usize) < classes)
+            .map(|(&f, &l)| (f as usize, l))
+            .collect();
+        self.segmenter.segment(&seeds, classes, method).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// Surface area of each welded face (#F), for the share of each label.
+    pub fn areas(&self) -> Vec<f64> {
+        self.segmenter.areas.clone()
+    }
+}
