@@ -41,3 +41,17 @@ fn glb_round_trip_keeps_the_mesh() {
     assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
     assert_eq!(back.welded.mesh.vertex_count(), frame.mesh.vertex_count());
 }
+
+#[test]
+fn labelled_glb_reads_back_with_one_primitive_per_label() {
+    let frame = generate_frame(&FrameParams { resolution: 60, ..Default::default() });
+    let names: Vec<lunette::mesh::ExportLabel> =
+        frame.names.iter().map(|n| lunette::mesh::ExportLabel { name: n.clone(), color: [0.5, 0.2, 0.1] }).collect();
+    let glb = write_glb(&frame.mesh, Some((&frame.labels, &names)));
+    let json_len = u32::from_le_bytes([glb[12], glb[13], glb[14], glb[15]]) as usize;
+    let json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
+    assert_eq!(json["meshes"][0]["primitives"].as_array().unwrap().len(), frame.names.len());
+    assert_eq!(json["materials"][1]["name"], "circle");
+    let back = common::load("labelled.glb", &glb);
+    assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
+}

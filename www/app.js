@@ -1,6 +1,7 @@
 // The page: the wasm core renders the mesh (wgpu on WebGL2), the user seeds faces, a worker
 // segments, and the result colours the mesh. Nothing leaves the page.
 import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
+import * as store from './store.js';
 
 const SAMPLE_RESOLUTION = 120;
 const PALETTE = [[217, 95, 2], [27, 158, 119], [117, 112, 179], [231, 41, 138], [102, 166, 30], [230, 171, 2], [166, 118, 29], [31, 120, 180], [227, 26, 28]];
@@ -11,7 +12,35 @@ const state = {
   view: null, mesh: null, centroids: null, areas: null,
   labels: ['tenon', 'circle', 'bridge'], current: 0,
   seeds: new Map(), result: null, worker: null, workerReady: false, source: null,
+  undo: [], redo: [], dirty: false,
 };
+
+/** A key that tells this mesh from others: name and welded counts. */
+function fingerprint() {
+  const s = state.mesh.summary();
+  return `${s.file}|${s.faces}|${s.vertices}`;
+}
+
+function persist() {
+  if (!state.mesh) return;
+  store.save(fingerprint(), { labels: state.labels, seeds: [...state.seeds], result: state.result && [...state.result] });
+}
+
+/** Records the seeds before a change, for undo. */
+function checkpoint() {
+  state.undo.push(new Map(state.seeds));
+  if (state.undo.length > 200) state.undo.shift();
+  state.redo = [];
+  state.dirty = true;
+}
+
+function restoreSeeds(from, to) {
+  if (from.length === 0) return;
+  to.push(new Map(state.seeds));
+  state.seeds = from.pop();
+  paint();
+  persist();
+}
 
 function say(text) { $('#status').textContent = text; }
 function warn(text) { const a = $('#alert'); a.textContent = text; a.hidden = !text; }
@@ -29,7 +58,7 @@ function paint() {
     const c = state.result ? colourOf(state.result[f], 0.55) : GREY;
     rgb.set(c, f * 3);
   }
-  for (const [face, label] of state.seeds) rgb.set(colourOf(label, 1.15).map((v) => Math.min(255, v)), face * 3);
+  for (const [face, label] of state.seeds) rgb.set(PALETTE[label % PALETTE.length].map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
   draw();
 }
@@ -101,22 +130,31 @@ function startWorker() {
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
     else if (data.type === 'labels') {
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
-      renderResult(); paint(); say('Segmented.');
+      renderResult(); paint(); persist(); say('Segmented.');
     } else if (data.type === 'error') { setProgress(null); $('#cancel').hidden = true; warn(data.message); }
   };
   state.worker.onerror = (e) => { warn(`The segmentation worker failed: ${e.message}`); setProgress(null); };
   if (state.source) state.worker.postMessage(state.source);
 }
 
-function show(mesh, source) {
+async function show(mesh, source) {
   state.mesh?.free();
   state.mesh = mesh;
   state.centroids = mesh.centroids();
-  state.seeds.clear();
+  state.seeds = new Map();
   state.result = null;
+  state.undo = [];
+  state.redo = [];
   state.source = source;
   state.view.set_mesh(mesh);
   showStats(mesh);
+  const saved = await store.load(fingerprint());
+  if (saved && state.mesh === mesh) {
+    state.labels = saved.labels;
+    state.seeds = new Map(saved.seeds.filter(([f, l]) => f < mesh.face_count() && l < saved.labels.length));
+    state.result = saved.result && saved.result.length === mesh.face_count() ? Uint32Array.from(saved.result) : null;
+    renderPalette();
+  }
   renderResult();
   paint();
   startWorker();
@@ -134,13 +172,52 @@ function segment() {
 
 function exportLabels() {
   if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
-  const seg = state.mesh.labels_to_seg(state.result);
-  const name = (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/, '');
+  download(state.mesh.labels_to_seg(state.result), `${baseName()}.seg`, 'text/plain');
+  download(JSON.stringify({ labels: state.labels }, null, 2), `${baseName()}-labels.json`, 'application/json');
+  state.dirty = false;
+}
+
+function download(bytes, name, type) {
   const link = document.createElement('a');
-  link.href = URL.createObjectURL(new Blob([seg], { type: 'text/plain' }));
-  link.download = `${name}.seg`;
+  link.href = URL.createObjectURL(new Blob([bytes], { type }));
+  link.download = name;
   link.click();
   setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+}
+
+const baseName = () => (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/, '');
+
+function exportGltf() {
+  if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
+  const colors = Uint8Array.from(state.labels.flatMap((_, i) => PALETTE[i % PALETTE.length]));
+  download(state.mesh.export_glb(state.result, state.labels, colors), `${baseName()}-labelled.glb`, 'model/gltf-binary');
+  state.dirty = false;
+}
+
+/** Seeds as the CLI's JSON, with input (file-order) face indices. */
+function saveSeeds() {
+  const faces = [...state.seeds.keys()];
+  const input = state.mesh.input_faces_of(Uint32Array.from(faces));
+  const seeds = faces.map((f, i) => ({ face: input[i], label: state.seeds.get(f) }));
+  download(JSON.stringify({ labels: state.labels, seeds }, null, 2), `${baseName()}-seeds.json`, 'application/json');
+}
+
+function loadSeeds(text) {
+  try {
+    const data = JSON.parse(text);
+    if (!Array.isArray(data.labels) || !Array.isArray(data.seeds) || data.labels.length < 1 || data.labels.length > 16) throw new Error('expected {"labels": [...], "seeds": [{"face", "label"}]} with 1 to 16 labels');
+    const welded = state.mesh.welded_faces_of(Uint32Array.from(data.seeds.map((s) => s.face >>> 0)));
+    const seeds = new Map();
+    data.seeds.forEach((s, i) => { if (welded[i] !== 0xffffffff && s.label >= 0 && s.label < data.labels.length) seeds.set(welded[i], s.label); });
+    if (seeds.size < data.seeds.length) warn(`${data.seeds.length - seeds.size} seeds refer to faces this mesh does not have and were skipped.`);
+    checkpoint();
+    state.labels = data.labels.map(String);
+    state.seeds = seeds;
+    renderPalette(); paint(); persist();
+    say(`Loaded ${seeds.size} seeds.`);
+  } catch (error) {
+    warn(`Could not load the seeds: ${error.message}`);
+  }
 }
 
 async function openFiles(fileList) {
@@ -151,7 +228,7 @@ async function openFiles(fileList) {
     const contents = await Promise.all(files.map(async (f) => new Uint8Array(await f.arrayBuffer())));
     const names = files.map((f) => f.name);
     const mesh = open_mesh(names, contents);
-    show(mesh, { type: 'open', names, contents });
+    await show(mesh, { type: 'open', names, contents });
     warn('');
     say(`Opened ${mesh.summary().file}.`);
   } catch (error) {
@@ -189,8 +266,10 @@ function wireCanvas() {
     const label = state.current; // the label chosen when clicking, whatever happens meanwhile
     const face = await pickAt(e);
     if (face < 0) return;
+    checkpoint();
     if (e.altKey || d.button === 2) state.seeds.delete(face); else state.seeds.set(face, label);
     paint();
+    persist();
   });
   canvas.addEventListener('wheel', (e) => { e.preventDefault(); state.view.zoom(Math.exp(e.deltaY * 0.001)); draw(); }, { passive: false });
   const resize = () => {
@@ -212,8 +291,15 @@ function wireControls() {
   $('#segment').addEventListener('click', segment);
   $('#cancel').addEventListener('click', () => { startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.'); });
   $('#export-labels').addEventListener('click', exportLabels);
-  $('#clear').addEventListener('click', () => { state.seeds.clear(); paint(); });
+  $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); paint(); persist(); });
+  $('#export-gltf').addEventListener('click', exportGltf);
+  $('#save-seeds').addEventListener('click', saveSeeds);
+  $('#load-seeds').addEventListener('click', () => $('#seeds-file').click());
+  $('#seeds-file').addEventListener('change', async () => { const f = $('#seeds-file').files[0]; $('#seeds-file').value = ''; if (f) loadSeeds(await f.text()); });
+  window.addEventListener('beforeunload', (e) => { if (state.dirty) { e.preventDefault(); e.returnValue = ''; } });
   window.addEventListener('keydown', (e) => {
+    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) restoreSeeds(state.redo, state.undo); else restoreSeeds(state.undo, state.redo); return; }
+    if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'y') { e.preventDefault(); restoreSeeds(state.redo, state.undo); return; }
     const n = Number(e.key);
     if (n >= 1 && n <= state.labels.length && !e.target.closest('input, select')) { state.current = n - 1; renderPalette(); }
   });
@@ -233,7 +319,7 @@ async function main() {
     canvas.height = Math.max(1, canvas.clientHeight * (window.devicePixelRatio || 1));
     state.view = await View.create(canvas);
     wireCanvas();
-    show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
+    await show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
     say('Sample frame loaded.');
   } catch (error) {
     warn(`Lunette could not start: ${error.message ?? error}`);

@@ -36,6 +36,32 @@ impl MeshHandle {
         self.label_names.clone()
     }
 
+    /// The input face (file order) of each welded face in `faces`.
+    pub fn input_faces_of(&self, faces: &[u32]) -> Vec<u32> {
+        let map = &self.mesh.welded.input_face;
+        faces.iter().map(|&f| map.get(f as usize).copied().unwrap_or(u32::MAX)).collect()
+    }
+
+    /// The welded face of each input face in `faces` (`u32::MAX` where none: dropped or absent).
+    pub fn welded_faces_of(&self, faces: &[u32]) -> Vec<u32> {
+        let map = &self.mesh.welded.clean_face;
+        faces.iter().map(|&f| map.get(f as usize).copied().flatten().unwrap_or(u32::MAX)).collect()
+    }
+
+    /// A binary glTF of the mesh with one primitive per label (`labels`: #F welded faces,
+    /// `names` and `colors` (#K×3 RGB bytes) per label).
+    pub fn export_glb(&self, labels: &[u32], names: Vec<String>, colors: &[u8]) -> Result<Vec<u8>, JsError> {
+        if labels.len() != self.face_count() || colors.len() != names.len() * 3 || labels.iter().any(|&l| l as usize >= names.len()) {
+            return Err(JsError::new("labels, names and colours do not fit this mesh"));
+        }
+        let export: Vec<crate::mesh::ExportLabel> = names
+            .into_iter()
+            .enumerate()
+            .map(|(i, name)| crate::mesh::ExportLabel { name, color: std::array::from_fn(|k| colors[3 * i + k] as f32 / 255.0) })
+            .collect();
+        Ok(crate::mesh::write_glb(&self.mesh.welded.mesh, Some((labels, &export))))
+    }
+
     /// #F×3 face centroids of the welded mesh, flattened.
     pub fn centroids(&self) -> Vec<f32> {
         self.mesh.welded.mesh.centroids().iter().flatten().map(|&c| c as f32).collect()

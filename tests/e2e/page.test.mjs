@@ -123,6 +123,29 @@ test('clicking faces of each part, then Segment, labels the sample like its trut
   assert.ok(accuracy >= 0.97, `exported labels match the generator's truth at ${accuracy.toFixed(4)}`);
 });
 
+test('Export glTF writes a GLB with one named material per label', async () => {
+  const download = session.page.waitForEvent('download');
+  await session.page.getByRole('button', { name: 'Export glTF' }).click();
+  const bytes = (await import('node:fs')).readFileSync(await (await download).path());
+  const json = JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString('utf8'));
+  assert.deepEqual(json.materials.map((m) => m.name), ['tenon', 'circle', 'bridge']);
+  assert.equal(json.meshes[0].primitives.length, 3);
+  assert.ok(json.meshes[0].primitives.every((p) => 'COLOR_0' in p.attributes && '_FEATURE_ID_0' in p.attributes));
+  const reread = core.open_mesh(['labelled.glb'], [new Uint8Array(bytes)]).summary();
+  assert.equal(reread.input_faces, core.sample_frame(120).summary().faces);
+});
+
+test('reloading the page restores the seeds', async () => {
+  const { page } = session;
+  const before = await page.evaluate(() => window.lunette.seeds());
+  assert.ok(before.length > 10);
+  page.once('dialog', (d) => d.accept());
+  await page.reload();
+  await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
+  await page.waitForFunction((n) => window.lunette.seeds().length === n, before.length);
+  assert.deepEqual(await page.evaluate(() => window.lunette.seeds()), before);
+});
+
 test('opening 41.glb shows its counts', async () => {
   await session.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
   await session.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();

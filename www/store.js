@@ -1,0 +1,27 @@
+// Seeds and labels of each mesh, kept in IndexedDB so a reload (or a crash) loses nothing.
+const DB = 'lunette';
+const STORE = 'work';
+
+function open() {
+  return new Promise((resolve, reject) => {
+    const request = indexedDB.open(DB, 1);
+    request.onupgradeneeded = () => request.result.createObjectStore(STORE);
+    request.onsuccess = () => resolve(request.result);
+    request.onerror = () => reject(request.error);
+  });
+}
+
+async function run(mode, action) {
+  const db = await open();
+  return new Promise((resolve, reject) => {
+    const tx = db.transaction(STORE, mode);
+    const request = action(tx.objectStore(STORE));
+    tx.oncomplete = () => resolve(request?.result);
+    tx.onerror = () => reject(tx.error);
+  });
+}
+
+/** Saves `value` under `key` (a mesh fingerprint). */
+export const save = (key, value) => run('readwrite', (s) => s.put(value, key)).catch(() => {});
+/** The value saved under `key`, or undefined. */
+export const load = (key) => run('readonly', (s) => s.get(key)).catch(() => undefined);
