@@ -131,9 +131,25 @@ function startWorker() {
     else if (data.type === 'labels') {
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
       renderResult(); paint(); persist(); say('Segmented.');
-    } else if (data.type === 'error') { setProgress(null); $('#cancel').hidden = true; warn(data.message); }
+    } else if (data.type === 'transferred') {
+      checkpoint();
+      state.labels = data.names;
+      state.seeds = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
+      state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      renderPalette(); renderResult(); paint(); persist(); say('Transferred from the template.');
+    } else if (data.type === 'error') {
+      setProgress(null); $('#cancel').hidden = true;
+      warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);
+      if (data.fatal) startWorker();
+    }
   };
-  state.worker.onerror = (e) => { warn(`The segmentation worker failed: ${e.message}`); setProgress(null); };
+  state.worker.onerror = (e) => {
+    // A worker that dies (out of memory, a crash) is replaced; the seeds live here and stay.
+    warn(`The segmentation worker stopped (${e.message ?? 'unknown error'}); it has been restarted, your seeds are kept.`);
+    setProgress(null);
+    $('#cancel').hidden = true;
+    startWorker();
+  };
   if (state.source) state.worker.postMessage(state.source);
 }
 
@@ -186,6 +202,22 @@ function download(bytes, name, type) {
 }
 
 const baseName = () => (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/, '');
+
+async function saveTemplate() {
+  if (!state.result) { warn('Segment first: a template needs labels.'); return; }
+  await store.save('template', { source: state.source, result: [...state.result], labels: state.labels, file: state.mesh.summary().file });
+  say(`Saved ${state.mesh.summary().file} as the template.`);
+}
+
+async function transferFromTemplate() {
+  const template = await store.load('template');
+  if (!template) { warn('No template yet: segment a frame and press "Save as template" first.'); return; }
+  warn('');
+  $('#cancel').hidden = false;
+  // Posted messages queue behind the mesh's preparation in the worker.
+  setProgress('template', 0);
+  state.worker.postMessage({ type: 'transfer', template });
+}
 
 function exportGltf() {
   if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
@@ -293,6 +325,8 @@ function wireControls() {
   $('#export-labels').addEventListener('click', exportLabels);
   $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
+  $('#save-template').addEventListener('click', saveTemplate);
+  $('#transfer').addEventListener('click', transferFromTemplate);
   $('#save-seeds').addEventListener('click', saveSeeds);
   $('#load-seeds').addEventListener('click', () => $('#seeds-file').click());
   $('#seeds-file').addEventListener('change', async () => { const f = $('#seeds-file').files[0]; $('#seeds-file').value = ''; if (f) loadSeeds(await f.text()); });

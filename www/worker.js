@@ -1,9 +1,16 @@
 // The segmentation worker: the wasm core runs here so the page never freezes. Messages in:
 // {type: 'open', names, contents} | {type: 'sample', resolution} | {type: 'segment', faces,
-// labels, classes, method}. Messages out: progress, ready, labels, error.
+// labels, classes, method} | {type: 'transfer', template}. Messages out: progress, ready,
+// labels, transferred, error.
 import init, { SegmentSession } from './pkg/lunette.js';
 
 let session = null;
+
+function prepare(source) {
+  return source.type === 'open'
+    ? SegmentSession.open(source.names, source.contents, progress)
+    : SegmentSession.sample(source.resolution, progress);
+}
 const ready = init();
 
 function progress(stage, fraction) {
@@ -17,10 +24,16 @@ self.onmessage = async ({ data }) => {
       session?.free();
       session = null;
       progress('spectrum', 0);
-      session = data.type === 'open'
-        ? SegmentSession.open(data.names, data.contents, progress)
-        : SegmentSession.sample(data.resolution, progress);
+      session = prepare(data);
       postMessage({ type: 'ready', areas: session.areas() });
+    } else if (data.type === 'transfer') {
+      if (!session) throw new Error('the mesh is still being prepared');
+      progress('template', 0);
+      const template = prepare(data.template.source);
+      progress('transfer', 0.5);
+      const out = session.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
+      template.free();
+      postMessage({ type: 'transferred', labels: out.labels, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
     } else if (data.type === 'segment') {
       if (!session) throw new Error('the mesh is still being prepared');
       progress('labelling', 0.5);
@@ -28,6 +41,9 @@ self.onmessage = async ({ data }) => {
       postMessage({ type: 'labels', labels, id: data.id });
     }
   } catch (error) {
-    postMessage({ type: 'error', message: String(error.message ?? error) });
+    // A trap leaves the wasm instance unusable: say so and let the page start a fresh worker.
+    const fatal = error instanceof WebAssembly.RuntimeError;
+    postMessage({ type: 'error', message: String(error.message ?? error), fatal });
+    if (fatal) self.close();
   }
 };

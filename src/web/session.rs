@@ -1,6 +1,6 @@
 use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, FileMap, MeshFormat, NoFiles};
-use crate::segment::{Method, Segmenter};
+use crate::segment::{transfer_seeds, Method, Segmenter, TransferRule};
 use crate::spectral::EigsOptions;
 use wasm_bindgen::prelude::*;
 
@@ -54,6 +54,23 @@ impl SegmentSession {
             .map(|(&f, &l)| (f as usize, l))
             .collect();
         self.segmenter.segment(&seeds, classes, method).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// Labels this mesh from a labelled `template` session (`labels`: #F of the template's
+    /// welded faces, over `classes`): align, carry seeds over, segment. Returns
+    /// `{labels, seedFaces, seedLabels}`.
+    pub fn transfer_from(&self, template: &SegmentSession, labels: Vec<u32>, classes: usize) -> Result<JsValue, JsError> {
+        if labels.len() != template.segmenter.areas.len() || labels.iter().any(|&l| l as usize >= classes) {
+            return Err(JsError::new("the template's labels do not fit the template mesh"));
+        }
+        let (seeds, _) = transfer_seeds(&template.segmenter, &labels, &self.segmenter, TransferRule::Nearest);
+        let result = self.segmenter.segment(&seeds, classes, Method::Default).map_err(|e| JsError::new(&e.to_string()))?;
+        let out = js_sys::Object::new();
+        let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
+        let _ = set("labels", js_sys::Uint32Array::from(result.as_slice()).into());
+        let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
+        let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
+        Ok(out.into())
     }
 
     /// Surface area of each welded face (#F), for the share of each label.

@@ -146,6 +146,26 @@ test('reloading the page restores the seeds', async () => {
   assert.deepEqual(await page.evaluate(() => window.lunette.seeds()), before);
 });
 
+test('a posed copy of the sample is labelled from the saved template', async () => {
+  const { page } = session;
+  await page.getByRole('button', { name: 'Save as template' }).click();
+  await page.getByRole('status').filter({ hasText: 'as the template' }).waitFor();
+  // The sample at another resolution, turned, mirrored and scaled, written as OFF.
+  const other = core.sample_frame(100);
+  const [p, ix, truth] = [other.positions(), other.indices(), other.truth()];
+  const [c, s] = [Math.cos(2.1), Math.sin(2.1)];
+  let off = `OFF\n${p.length / 3} ${ix.length / 3} 0\n`;
+  for (let i = 0; i < p.length; i += 3) off += `${-3 * (c * p[i] - s * p[i + 2])} ${3 * p[i + 1]} ${3 * (s * p[i] + c * p[i + 2])}\n`;
+  for (let i = 0; i < ix.length; i += 3) off += `3 ${ix[i]} ${ix[i + 1]} ${ix[i + 2]}\n`;
+  await page.locator('#file').setInputFiles({ name: 'posed.off', mimeType: 'text/plain', buffer: Buffer.from(off) });
+  await page.getByRole('status').filter({ hasText: 'Opened posed.off' }).waitFor();
+  await page.getByRole('button', { name: 'Transfer from template' }).click();
+  await page.getByRole('status').filter({ hasText: 'Transferred' }).waitFor({ timeout: 60000 });
+  const labels = await page.evaluate(() => window.lunette.result());
+  const accuracy = labels.filter((l, f) => l === truth[f]).length / truth.length;
+  assert.ok(accuracy >= 0.97, `transferred labels match the truth at ${accuracy.toFixed(4)}`);
+});
+
 test('opening 41.glb shows its counts', async () => {
   await session.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
   await session.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();
