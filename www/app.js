@@ -71,6 +71,7 @@ function draw() {
 }
 
 function renderPalette() {
+  state.current = Math.min(state.current, state.labels.length - 1);
   const list = $('#palette');
   list.replaceChildren(...state.labels.map((name, i) => {
     const li = document.createElement('li');
@@ -81,11 +82,40 @@ function renderPalette() {
     swatch.className = 'swatch';
     swatch.style.background = `rgb(${PALETTE[i % PALETTE.length].join(',')})`;
     const text = document.createElement('span');
+    text.className = 'name';
     text.textContent = `${i + 1}. ${name}`;
-    li.append(swatch, text);
+    const rename = document.createElement('button');
+    rename.type = 'button'; rename.textContent = 'Rename'; rename.setAttribute('aria-label', `Rename ${name}`);
+    rename.addEventListener('click', (e) => { e.stopPropagation(); renameLabel(i); });
+    const remove = document.createElement('button');
+    remove.type = 'button'; remove.textContent = '×'; remove.setAttribute('aria-label', `Remove ${name}`);
+    remove.addEventListener('click', (e) => { e.stopPropagation(); removeLabel(i); });
+    li.append(swatch, text, rename, remove);
     li.addEventListener('click', () => { state.current = i; renderPalette(); });
     return li;
   }));
+}
+
+function addLabel() {
+  if (state.labels.length >= 16) { warn('Lunette segments into at most 16 labels.'); return; }
+  state.labels.push(`part ${state.labels.length + 1}`);
+  state.current = state.labels.length - 1;
+  state.result = null;
+  renderPalette(); renderResult(); paint(); persist();
+}
+
+function renameLabel(i) {
+  const name = window.prompt('Label name', state.labels[i]);
+  if (name && name.trim()) { state.labels[i] = name.trim(); renderPalette(); renderResult(); persist(); }
+}
+
+function removeLabel(i) {
+  if (state.labels.length <= 1) { warn('Keep at least one label.'); return; }
+  checkpoint();
+  state.labels.splice(i, 1);
+  state.seeds = new Map([...state.seeds].filter(([, l]) => l !== i).map(([f, l]) => [f, l > i ? l - 1 : l]));
+  state.result = null;
+  renderPalette(); renderResult(); paint(); persist();
 }
 
 function renderResult() {
@@ -278,31 +308,74 @@ async function pickAt(event) {
   return state.view.pick(x, y);
 }
 
+/** Faces within the brush of the face under the pointer: the brush's screen radius turned
+ *  into model units at the picked face's depth. */
+function facesInBrush(face) {
+  const radius = Number($('#brush').value);
+  if (radius === 0) return [face];
+  const c = state.centroids;
+  const [x, y, z] = [c[3 * face], c[3 * face + 1], c[3 * face + 2]];
+  const canvas = $('#view');
+  const [u] = state.view.project(x, y, z);
+  // Model units per CSS pixel here: probe a small step along x on screen.
+  const step = 1e-3 * state.view.model_size();
+  const [u2] = state.view.project(x + step, y, z);
+  const perPixel = step / Math.max(1e-9, Math.abs(u2 - u) * canvas.clientWidth);
+  const r2 = (radius * perPixel) ** 2;
+  const out = [];
+  for (let f = 0; f < c.length / 3; f++) {
+    const dx = c[3 * f] - x, dy = c[3 * f + 1] - y, dz = c[3 * f + 2] - z;
+    if (dx * dx + dy * dy + dz * dz <= r2) out.push(f);
+  }
+  return out;
+}
+
 function wireCanvas() {
   const canvas = $('#view');
+  const ring = $('#brush-ring');
   let drag = null;
+  let painting = Promise.resolve();
+  const apply = (face, erase, label) => {
+    for (const f of facesInBrush(face)) { if (erase) state.seeds.delete(f); else state.seeds.set(f, label); }
+    paint();
+  };
+  const paintAt = (e, erase, label) => {
+    painting = painting.then(async () => { const face = await pickAt(e); if (face >= 0) apply(face, erase, label); });
+    return painting;
+  };
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
-  canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY, moved: false, button: e.button, shift: e.shiftKey }; canvas.setPointerCapture(e.pointerId); });
+  canvas.addEventListener('pointerdown', async (e) => {
+    canvas.setPointerCapture(e.pointerId);
+    const erase = e.button === 2 || e.altKey;
+    const navigate = e.button === 1 || e.shiftKey;
+    drag = { x: e.clientX, y: e.clientY, mode: navigate ? (e.button === 1 ? 'pan' : 'orbit') : 'pending', erase, label: state.current };
+    if (drag.mode !== 'pending') return;
+    // Painting starts on the frame, orbiting off it: decided once, so neither turns into the other.
+    const d = drag;
+    const face = await pickAt(e);
+    if (drag !== d) { if (face >= 0) { checkpoint(); apply(face, d.erase, d.label); persist(); } return; }
+    d.mode = face >= 0 ? 'paint' : 'orbit';
+    if (d.mode === 'paint') { checkpoint(); apply(face, d.erase, d.label); }
+  });
   canvas.addEventListener('pointermove', (e) => {
+    const rect = canvas.getBoundingClientRect();
+    const radius = Number($('#brush').value);
+    ring.hidden = radius === 0;
+    ring.style.left = `${e.clientX - rect.left}px`; ring.style.top = `${e.clientY - rect.top}px`;
+    ring.style.width = ring.style.height = `${2 * radius}px`;
     if (!drag) return;
     const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
-    if (!drag.moved && Math.hypot(dx, dy) < 4) return;
-    drag.moved = true;
-    if (drag.shift || drag.button === 1) state.view.pan(dx, dy); else if (drag.button === 0) state.view.orbit(dx, dy);
+    if (drag.mode === 'paint') { paintAt(e, drag.erase, drag.label); return; }
+    if (drag.mode === 'orbit') state.view.orbit(dx, dy);
+    else if (drag.mode === 'pan') state.view.pan(dx, dy);
     drag.x = e.clientX; drag.y = e.clientY;
     draw();
   });
-  canvas.addEventListener('pointerup', async (e) => {
+  canvas.addEventListener('pointerup', async () => {
     const d = drag; drag = null;
-    if (!d || d.moved) return;
-    const label = state.current; // the label chosen when clicking, whatever happens meanwhile
-    const face = await pickAt(e);
-    if (face < 0) return;
-    checkpoint();
-    if (e.altKey || d.button === 2) state.seeds.delete(face); else state.seeds.set(face, label);
-    paint();
-    persist();
+    if (d?.mode === 'paint') { await painting; persist(); }
   });
+  canvas.addEventListener('pointerleave', () => { ring.hidden = true; });
   canvas.addEventListener('wheel', (e) => { e.preventDefault(); state.view.zoom(Math.exp(e.deltaY * 0.001)); draw(); }, { passive: false });
   const resize = () => {
     const dpr = window.devicePixelRatio || 1;
@@ -326,6 +399,10 @@ function wireControls() {
   $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
   $('#save-template').addEventListener('click', saveTemplate);
+  $('#add-label').addEventListener('click', addLabel);
+  const brush = $('#brush');
+  const showBrush = () => { $('#brush-value').textContent = `${brush.value} px`; };
+  brush.addEventListener('input', showBrush);
   $('#transfer').addEventListener('click', transferFromTemplate);
   $('#save-seeds').addEventListener('click', saveSeeds);
   $('#load-seeds').addEventListener('click', () => $('#seeds-file').click());
@@ -334,6 +411,12 @@ function wireControls() {
   window.addEventListener('keydown', (e) => {
     if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) restoreSeeds(state.redo, state.undo); else restoreSeeds(state.undo, state.redo); return; }
     if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'y') { e.preventDefault(); restoreSeeds(state.redo, state.undo); return; }
+    if (e.key === '[' || e.key === ']') {
+      const brush = $('#brush');
+      brush.value = String(Math.max(0, Math.min(60, Number(brush.value) + (e.key === ']' ? 2 : -2))));
+      $('#brush-value').textContent = `${brush.value} px`;
+      return;
+    }
     const n = Number(e.key);
     if (n >= 1 && n <= state.labels.length && !e.target.closest('input, select')) { state.current = n - 1; renderPalette(); }
   });

@@ -99,6 +99,11 @@ impl View {
         vec![(clip.x / clip.w + 1.0) / 2.0, (1.0 - clip.y / clip.w) / 2.0]
     }
 
+    /// The framed model's size (its bounding-box diagonal, roughly), in model units.
+    pub fn model_size(&self) -> f32 {
+        self.home.distance / 1.4
+    }
+
     pub fn frame_model(&mut self) {
         self.camera = self.home;
     }

@@ -123,6 +123,32 @@ test('clicking faces of each part, then Segment, labels the sample like its trut
   assert.ok(accuracy >= 0.97, `exported labels match the generator's truth at ${accuracy.toFixed(4)}`);
 });
 
+test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoes', async () => {
+  const { page } = session;
+  const count = () => page.evaluate(() => window.lunette.seeds().length);
+  const before = await count();
+  for (let i = 0; i < 5; i++) await page.keyboard.press(']');
+  const target = core.sample_frame(120).truth().findIndex((l) => l === 1);
+  const start = await page.evaluate((f) => window.lunette.screenPointOf(f), target);
+  const stroke = async (button) => {
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down({ button });
+    await page.mouse.move(start.x + 6, start.y + 2, { steps: 4 });
+    await page.mouse.up({ button });
+    await page.waitForTimeout(300);
+  };
+  await stroke('left');
+  const painted = await count();
+  assert.ok(painted > before + 5, `the brush painted ${painted - before} faces`);
+  await stroke('right');
+  assert.ok((await count()) < painted, 'right-drag erased');
+  await page.keyboard.press('Control+z');
+  assert.equal(await count(), painted, 'undo brings the erased seeds back');
+  await page.keyboard.press('Control+z');
+  assert.equal(await count(), before, 'a second undo removes the stroke');
+  for (let i = 0; i < 5; i++) await page.keyboard.press('[');
+});
+
 test('Export glTF writes a GLB with one named material per label', async () => {
   const download = session.page.waitForEvent('download');
   await session.page.getByRole('button', { name: 'Export glTF' }).click();
