@@ -14,3 +14,4 @@ if [ ! -x bench/.venv/bin/python ] || ! bench/.venv/bin/python -c 'import scipy'
 fi
 node bench/spectrum.mjs "$@"
 node bench/segment.mjs
+node bench/page.mjs

@@ -343,8 +343,32 @@ function wireCanvas() {
     painting = painting.then(async () => { const face = await pickAt(e); if (face >= 0) apply(face, erase, label); });
     return painting;
   };
+  // Two fingers pinch to zoom and move together to pan; one finger paints or orbits like a mouse.
+  const touches = new Map();
+  let pinch = null;
+  const spread = () => { const [a, b] = [...touches.values()]; return { d: Math.hypot(a.x - b.x, a.y - b.y), x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 }; };
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.pointerType !== 'touch') return;
+    touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (touches.size === 2) { drag = null; pinch = spread(); }
+  }, true);
+  canvas.addEventListener('pointermove', (e) => {
+    if (!touches.has(e.pointerId)) return;
+    touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (touches.size === 2 && pinch) {
+      const now = spread();
+      state.view.zoom(pinch.d / Math.max(1, now.d));
+      state.view.pan(now.x - pinch.x, now.y - pinch.y);
+      pinch = now;
+      draw();
+    }
+  }, true);
+  const lift = (e) => { touches.delete(e.pointerId); if (touches.size < 2) pinch = null; };
+  canvas.addEventListener('pointerup', lift, true);
+  canvas.addEventListener('pointercancel', lift, true);
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   canvas.addEventListener('pointerdown', async (e) => {
+    if (pinch) return;
     canvas.setPointerCapture(e.pointerId);
     const erase = e.button === 2 || e.altKey;
     const navigate = e.button === 1 || e.shiftKey;
@@ -363,7 +387,7 @@ function wireCanvas() {
     ring.hidden = radius === 0;
     ring.style.left = `${e.clientX - rect.left}px`; ring.style.top = `${e.clientY - rect.top}px`;
     ring.style.width = ring.style.height = `${2 * radius}px`;
-    if (!drag) return;
+    if (!drag || pinch) return;
     const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
     if (drag.mode === 'paint') { paintAt(e, drag.erase, drag.label); return; }
     if (drag.mode === 'orbit') state.view.orbit(dx, dy);
@@ -452,6 +476,13 @@ window.lunette = {
   },
   seeds: () => [...state.seeds.entries()],
   result: () => state.result && [...state.result],
+  /** Milliseconds per orbit step and redraw, over `n` frames (ends with a GPU readback). */
+  async benchFrames(n) {
+    const start = performance.now();
+    for (let i = 0; i < n; i++) { state.view.orbit(4, 0); state.view.render(); }
+    await state.view.pick(1, 1);
+    return (performance.now() - start) / n;
+  },
 };
 
 main();
