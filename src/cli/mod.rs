@@ -115,8 +115,10 @@ pub(crate) fn read_labels(s: &crate::segment::Segmenter, path: &str, io: &mut dy
     if per_input.len() != welded.input_faces() {
         return Err(format!("{path}: {} labels for {} faces", per_input.len(), welded.input_faces()));
     }
-    if per_input.iter().any(|&l| l as usize >= crate::segment::MAX_LABELS) {
-        return Err(format!("{path}: labels must be below {}", crate::segment::MAX_LABELS));
+    // Human segmentations reach 20 segments; far more would only be a corrupt file.
+    const MAX_SEGMENT_ID: u32 = 255;
+    if let Some(&l) = per_input.iter().find(|&&l| l > MAX_SEGMENT_ID) {
+        return Err(format!("{path}: segment id {l} is above {MAX_SEGMENT_ID}"));
     }
     Ok(welded.input_face.iter().map(|&f| per_input[f as usize]).collect())
 }

@@ -1,0 +1,79 @@
+//! The command line end to end on shared data (native only: it reads files from disk).
+#![cfg(not(target_arch = "wasm32"))]
+
+use lunette::cli::{run, Io};
+use std::collections::HashMap;
+
+#[derive(Default)]
+struct DiskIo {
+    out: String,
+    err: String,
+    written: HashMap<String, Vec<u8>>,
+}
+
+impl Io for DiskIo {
+    fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
+        match self.written.get(path) {
+            Some(b) => Ok(b.clone()),
+            None => std::fs::read(path).map_err(|e| format!("{path}: {e}")),
+        }
+    }
+    fn write(&mut self, path: &str, bytes: &[u8]) -> Result<(), String> {
+        self.written.insert(path.to_string(), bytes.to_vec());
+        Ok(())
+    }
+    fn list_dir(&mut self, path: &str) -> Result<Vec<String>, String> {
+        let mut names: Vec<String> = std::fs::read_dir(path).map_err(|e| e.to_string())?.filter_map(|e| e.ok()?.file_name().into_string().ok()).collect();
+        names.sort();
+        Ok(names)
+    }
+    fn stdout(&mut self, text: &str) {
+        self.out.push_str(text);
+    }
+    fn stderr(&mut self, text: &str) {
+        self.err.push_str(text);
+    }
+}
+
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/psb-glasses");
+
+fn lunette(args: &str, io: &mut DiskIo) -> i32 {
+    run(&args.split_whitespace().map(String::from).collect::<Vec<_>>(), io)
+}
+
+#[test]
+fn eval_scores_every_human_segmentation_of_a_model() {
+    let mut io = DiskIo::default();
+    assert_eq!(lunette(&format!("eval {DATA} --models 45 --methods default,random-walk --budgets 3:1"), &mut io), 0, "{}", io.err);
+    // 45 has a 20-segment human segmentation: it must be scored, not refused.
+    assert_eq!(io.err.lines().count(), 13, "{}", io.err);
+    let score = |method: &str| -> f64 {
+        let row = io.out.lines().find(|l| l.starts_with(&format!("| {method} |"))).unwrap();
+        row.split('|').nth(2).unwrap().trim().parse().unwrap()
+    };
+    assert!(score("default") > score("random-walk"), "{}", io.out);
+}
+
+#[test]
+fn segment_then_transfer_write_one_label_per_input_face() {
+    let mut io = DiskIo::default();
+    let seeds = r#"{"labels": ["a", "b"], "seeds": [{"face": 0, "label": 0}, {"face": 3000, "label": 1}]}"#;
+    io.written.insert("seeds.json".into(), seeds.as_bytes().to_vec());
+    assert_eq!(lunette(&format!("segment {DATA}/off/46.off --seeds seeds.json --out a.seg"), &mut io), 0, "{}", io.err);
+    assert_eq!(String::from_utf8_lossy(&io.written["a.seg"]).lines().count(), 4784);
+    let cmd = format!("transfer --source {DATA}/off/46.off --source-labels {DATA}/seg/46/46_0.seg --target {DATA}/off/46.off --out t.seg");
+    assert_eq!(lunette(&cmd, &mut io), 0, "{}", io.err);
+    let truth = std::fs::read_to_string(format!("{DATA}/seg/46/46_0.seg")).unwrap();
+    let got = String::from_utf8_lossy(&io.written["t.seg"]).to_string();
+    let same = truth.lines().zip(got.lines()).filter(|(a, b)| a == b).count();
+    assert!(same as f64 / 4784.0 > 0.97, "a mesh transferred onto itself: {same} of 4784");
+}
+
+#[test]
+fn bad_arguments_and_files_fail_with_a_message() {
+    let mut io = DiskIo::default();
+    assert_eq!(lunette("info /nonexistent.off", &mut io), 1);
+    assert!(io.err.contains("/nonexistent.off"));
+    assert_eq!(lunette("segment", &mut io), 2);
+    assert_eq!(lunette(&format!("segment {DATA}/off/46.off --seeds /nonexistent.json --out x.seg"), &mut io), 1);
+}
