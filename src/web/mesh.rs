@@ -87,6 +87,12 @@ impl MeshHandle {
 /// mesh format is the mesh, the others are what a `.gltf` may refer to.
 #[wasm_bindgen]
 pub fn open_mesh(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<MeshHandle, JsError> {
+    let mesh = load_dropped(names, contents)?;
+    Ok(MeshHandle { mesh, truth: None, label_names: default_label_names() })
+}
+
+/// Reads and welds the mesh among files dropped together (the page and its worker alike).
+pub(crate) fn load_dropped(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<LoadedMesh, JsError> {
     let files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
     let main = files
         .iter()
@@ -94,8 +100,7 @@ pub fn open_mesh(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Resul
         .ok_or_else(|| JsError::new("none of the files is a mesh Lunette reads (glTF, GLB, OFF, OBJ, STL, PLY)"))?;
     let (name, bytes) = &files[main];
     let external = FileMap(files.iter().enumerate().filter(|(i, _)| *i != main).map(|(_, f)| f.clone()).collect());
-    let mesh = load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
-    Ok(MeshHandle { mesh, truth: None, label_names: default_label_names() })
+    load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))
 }
 
 /// The page's sample: a generated glasses frame at `resolution`, with its true labels.

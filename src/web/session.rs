@@ -1,5 +1,5 @@
 use crate::generate::{generate_frame, FrameParams};
-use crate::mesh::{load_mesh, FileMap, MeshFormat, NoFiles};
+use crate::mesh::{load_mesh, NoFiles};
 use crate::segment::{transfer_seeds, Method, Segmenter, TransferRule};
 use crate::spectral::EigsOptions;
 use wasm_bindgen::prelude::*;
@@ -24,15 +24,7 @@ fn prepare(mesh: crate::mesh::LoadedMesh, progress: &js_sys::Function) -> Result
 impl SegmentSession {
     /// Loads and prepares the mesh in `files` (as `open_mesh`); `progress(stage, fraction)`.
     pub fn open(names: Vec<String>, contents: Vec<js_sys::Uint8Array>, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
-        let files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
-        let main = files
-            .iter()
-            .position(|(n, b)| MeshFormat::detect(n, b).is_some() && !n.to_ascii_lowercase().ends_with(".bin"))
-            .ok_or_else(|| JsError::new("no mesh among the files"))?;
-        let (name, bytes) = &files[main];
-        let external = FileMap(files.iter().enumerate().filter(|(i, _)| *i != main).map(|(_, f)| f.clone()).collect());
-        let mesh = load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
-        prepare(mesh, progress)
+        prepare(super::mesh::load_dropped(names, contents)?, progress)
     }
 
     /// Prepares the page's sample frame (the same mesh `sample_frame` returns).
