@@ -46,6 +46,20 @@ fn truncated_lying_and_garbage_files_are_refused() {
     assert!(load("a.off", b"OFF\n3 1 0\ninf 0 0\n0 1 0\n0 0 1\n3 0 1 2\n").is_err());
 }
 
+/// Inputs the fuzzer found crashing (`fuzz/`), kept as regressions: the first byte picks the
+/// format as in the `mesh_formats` target.
+#[test]
+fn fuzzer_findings_stay_fixed() {
+    const NAMES: [&str; 7] = ["m.glb", "m.gltf", "m.off", "m.obj", "m.stl", "m.ply", "m.unknown"];
+    let findings: [&[u8]; 1] = [include_bytes!("data/fuzz/gltf-position-accessor-out-of-range")];
+    for data in findings {
+        let (&pick, bytes) = data.split_first().unwrap();
+        let files = lunette::mesh::FileMap(vec![("m.bin".into(), bytes.to_vec())]);
+        let result = load_mesh(NAMES[pick as usize % NAMES.len()], bytes, &files, ReadOptions { max_faces: 100_000 });
+        assert!(result.is_err());
+    }
+}
+
 #[test]
 fn all_degenerate_meshes_are_empty() {
     let off = "OFF\n3 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n3 0 0 1\n";

@@ -25,6 +25,7 @@ pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<TriMesh, 
         let what = if ext == "KHR_draco_mesh_compression" { " (Draco-compressed geometry)" } else { "" };
         return Err(MeshError::Unsupported(format!("glTF extension {ext}{what}; export the file without it")));
     }
+    check_position_indices(unchecked.document.as_json())?;
     // Validation checks every cross-reference, which the document accessors otherwise unwrap.
     let blob = unchecked.blob;
     let document = gltf::Document::from_json(unchecked.document.into_json())
@@ -131,4 +132,20 @@ fn assemble(indices: &[u32], mode: Mode) -> Vec<[u32; 3]> {
         }
         _ => indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
     }
+}
+
+/// gltf-json's own validation indexes the POSITION accessor without a bounds check (found by
+/// fuzzing): check it first.
+fn check_position_indices(json: &gltf::json::Root) -> Result<(), MeshError> {
+    let positions = gltf::json::validation::Checked::Valid(gltf::json::mesh::Semantic::Positions);
+    for (m, mesh) in json.meshes.iter().enumerate() {
+        for p in &mesh.primitives {
+            if let Some(index) = p.attributes.get(&positions) {
+                if index.value() >= json.accessors.len() {
+                    return Err(MeshError::Gltf(format!("mesh {m} uses accessor {} for POSITION, but there are {}", index.value(), json.accessors.len())));
+                }
+            }
+        }
+    }
+    Ok(())
 }
