@@ -30,15 +30,20 @@ for (const label of [0, 1, 2]) {
 const seedsFile = path.join(out, 'frame-seeds.json');
 fs.writeFileSync(seedsFile, JSON.stringify({ labels: ['tenon', 'circle', 'bridge'], seeds }));
 
-const rows = [];
-for (const [build, cmd, prefix] of [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]]) {
-  const labels = path.join(out, `frame-${build}.seg`);
-  const r = run(cmd, [...prefix, 'segment', mesh, '--seeds', seedsFile, '--out', labels, '--timings']);
-  const t = JSON.parse(r.stderr.trim().split('\n').pop());
-  const got = fs.readFileSync(labels, 'utf8').trim().split('\n').map(Number);
-  const accuracy = got.filter((l, f) => l === truth[f]).length / truth.length;
-  rows.push({ build, ...t, accuracy });
+const BUILDS = [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]];
+
+/** Runs a labelling command on both builds: its --timings JSON and face accuracy per build. */
+function onBothBuilds(name, args) {
+  return BUILDS.map(([build, cmd, prefix]) => {
+    const labels = path.join(out, `${name}-${build}.seg`);
+    const r = run(cmd, [...prefix, ...args, '--out', labels, '--timings']);
+    const t = JSON.parse(r.stderr.trim().split('\n').pop());
+    const got = fs.readFileSync(labels, 'utf8').trim().split('\n').map(Number);
+    return { build, ...t, accuracy: got.filter((l, f) => l === truth[f]).length / truth.length };
+  });
 }
+
+const rows = onBothBuilds('frame', ['segment', mesh, '--seeds', seedsFile]);
 const lines = [
   `Generated frame, resolution ${RESOLUTION}: ${truth.length} faces, ${seeds.length} seeds.`,
   '',
@@ -54,14 +59,7 @@ console.log(lines.join('\n'));
 const template = path.join(out, 'frame-150.glb');
 const templateLabels = path.join(out, 'frame-150.seg');
 run(lunette, ['generate', '--resolution', '150', '--out', template, '--labels-out', templateLabels]);
-const transferRows = [];
-for (const [build, cmd, prefix] of [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]]) {
-  const labels = path.join(out, `transfer-${build}.seg`);
-  const r = run(cmd, [...prefix, 'transfer', '--source', template, '--source-labels', templateLabels, '--target', mesh, '--out', labels, '--timings']);
-  const t = JSON.parse(r.stderr.trim().split('\n').pop());
-  const got = fs.readFileSync(labels, 'utf8').trim().split('\n').map(Number);
-  transferRows.push({ build, ...t, accuracy: got.filter((l, f) => l === truth[f]).length / truth.length });
-}
+const transferRows = onBothBuilds('transfer', ['transfer', '--source', template, '--source-labels', templateLabels, '--target', mesh]);
 const transferLines = [
   '',
   `Transfer: template frame at resolution 150 with its true labels → the ${truth.length}-face frame.`,

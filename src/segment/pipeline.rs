@@ -48,13 +48,13 @@ impl Segmenter {
             Method::Report => argmax(&self.classify(self.abs_features(), seeds, classes)),
             Method::RandomWalk => {
                 let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, LAI_CONVEX_FACTOR));
-                argmax(&random_walk(graph, seeds, classes, None)?)
+                argmax(&random_walk(graph, seeds, classes)?)
             }
             Method::Default => {
                 // A walk favours labels with many seeds nearby. Walking again from the most
                 // confident tenth of each label's faces evens that out, so borders settle on the
                 // creases between the cores (+1 point at 3 seeds per segment, see README).
-                let first = random_walk(&self.graph, seeds, classes, None)?;
+                let first = random_walk(&self.graph, seeds, classes)?;
                 self.walk_from_cores(&first, seeds, classes)?
             }
         };
@@ -66,7 +66,7 @@ impl Segmenter {
     pub fn walk_from_cores(&self, p: &DMatrix<f64>, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut cores = confident_cores(p, classes, CORE_FRACTION);
         cores.extend_from_slice(seeds);
-        let mut labels = argmax(&random_walk(&self.graph, &cores, classes, None)?);
+        let mut labels = argmax(&random_walk(&self.graph, &cores, classes)?);
         merge_seedless_regions(&self.graph, &mut labels, &cores);
         Ok(labels)
     }

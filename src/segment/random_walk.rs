@@ -6,13 +6,11 @@ use faer::{Mat, Side};
 use nalgebra::DMatrix;
 
 /// Label probabilities (#F×K) of a random walk on `graph` that starts at the unseeded faces
-/// and stops at the seeds (`seeds`: face, label). With `prior` (#F×K) and weight γ, each face
-/// is also pulled towards its prior (Grady 2005): (L_uu + γI) x = −L_us s + γ p.
+/// and stops at the seeds (`seeds`: face, label): L_uu x = −L_us s.
 pub fn random_walk(
     graph: &FaceGraph,
     seeds: &[(usize, u32)],
     classes: usize,
-    prior: Option<(&DMatrix<f64>, f64)>,
 ) -> Result<DMatrix<f64>, SegmentError> {
     let n = graph.neighbours.len();
     let mut seeded = vec![u32::MAX; n];
@@ -27,7 +25,6 @@ pub fn random_walk(
             faces.push(f);
         }
     }
-    let gamma = prior.map_or(0.0, |p| p.1);
     // Faces that no walk reaches (no seed in their component) still need a solvable system.
     let floor = 1e-9;
     let mut entries = Vec::new();
@@ -42,12 +39,7 @@ pub fn random_walk(
                 _ => {}
             }
         }
-        entries.push(Triplet::new(u as u32, u as u32, degree + gamma + floor));
-        if let Some((p, gamma)) = prior {
-            for k in 0..classes {
-                rhs[(u, k)] += gamma * p[(f, k)];
-            }
-        }
+        entries.push(Triplet::new(u as u32, u as u32, degree + floor));
     }
     let fail = |e: &dyn std::fmt::Debug| SegmentError::Factorisation(format!("{e:?}"));
     let a = SparseColMat::<u32, f64>::try_new_from_triplets(faces.len(), faces.len(), &entries).map_err(|e| fail(&e))?;
