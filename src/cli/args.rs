@@ -38,7 +38,7 @@ pub enum Command {
         /// Seeds JSON: {"labels": [...], "seeds": [{"face": F, "label": L}]}.
         #[arg(long)]
         seeds: String,
-        /// default, report or random-walk.
+        /// default, crease-walk, report or random-walk.
         #[arg(long, default_value = "default")]
         method: String,
         #[arg(long)]
@@ -103,7 +103,7 @@ pub enum Command {
     Eval {
         dir: String,
         /// Methods to score, comma-separated.
-        #[arg(long, default_value = "default,report,random-walk", value_delimiter = ',')]
+        #[arg(long, default_value = "default,crease-walk,report,random-walk", value_delimiter = ',')]
         methods: Vec<String>,
         /// Seed budgets PER:BORDER, comma-separated.
         #[arg(long, default_value = "10:3,3:1", value_delimiter = ',')]

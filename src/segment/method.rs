@@ -3,10 +3,15 @@ use super::SegmentError;
 /// How seeds become labels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// A random walk on a crease-aware face graph (only concave bends separate), walked again
-    /// from each label's most confident faces, then any seedless island merged away. The best
-    /// of everything measured so far (see README).
+    /// Seeds grown over the faces clearly nearest them (crease-aware distance), a random walk
+    /// from those on the crease-aware face graph (only concave bends separate), borders snapped
+    /// onto short creases by a graph cut, seedless islands merged away. The best on human
+    /// segmentations (see README).
     Default,
+    /// The previous default: the crease-aware walk from the seeds, walked again from each
+    /// label's most confident tenth. Borders that follow no crease (the generator's) come out
+    /// better; human segmentations worse.
+    CreaseWalk,
     /// The 2017 report: an MLP on |φ| features, each face labelled on its own.
     Report,
     /// Lai et al. 2008: a random walk on the face graph from the seeds.
@@ -14,11 +19,12 @@ pub enum Method {
 }
 
 impl Method {
-    pub const ALL: [Method; 3] = [Method::Default, Method::Report, Method::RandomWalk];
+    pub const ALL: [Method; 4] = [Method::Default, Method::CreaseWalk, Method::Report, Method::RandomWalk];
 
     pub fn name(self) -> &'static str {
         match self {
             Method::Default => "default",
+            Method::CreaseWalk => "crease-walk",
             Method::Report => "report",
             Method::RandomWalk => "random-walk",
         }

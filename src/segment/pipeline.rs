@@ -1,4 +1,4 @@
-use super::{face_graph, merge_seedless_regions, random_walk, FaceGraph, Method, SegmentError};
+use super::{face_graph, merge_seedless_regions, nearest_seed_cores, random_walk, snap_borders, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
@@ -7,8 +7,11 @@ use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
 use std::cell::OnceCell;
 
-/// The share of each label's faces that seed the default method's second walk.
+/// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
+/// λ of the graph cut (`lunette eval`, with the rest of the default: 0 → 0.9739 / 0.9312,
+/// 0.3 → 0.9791 / 0.9523, 0.6 → 0.9790 / 0.9515).
+const BORDER_COST: f64 = 0.3;
 
 /// A mesh ready to segment: its spectrum, face graphs and features are computed once and
 /// reused by every segmentation (adding a seed and segmenting again is fast).
@@ -50,14 +53,25 @@ impl Segmenter {
                 let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, LAI_CONVEX_FACTOR));
                 argmax(&random_walk(graph, seeds, classes)?)
             }
-            Method::Default => {
+            Method::Default => self.walk_and_snap(seeds, classes)?,
+            Method::CreaseWalk => {
                 // A walk favours labels with many seeds nearby. Walking again from the most
-                // confident tenth of each label's faces evens that out, so borders settle on the
-                // creases between the cores (+1 point at 3 seeds per segment, see README).
+                // confident tenth of each label's faces evens that out.
                 let first = random_walk(&self.graph, seeds, classes)?;
                 self.walk_from_cores(&first, seeds, classes)?
             }
         };
+        Ok(labels)
+    }
+
+    /// The default method: a crease-aware walk from the seeds grown over the faces clearly
+    /// nearest them, borders snapped onto short creases by a graph cut, seedless islands merged.
+    fn walk_and_snap(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        let cores = nearest_seed_cores(&self.mesh.welded.mesh, &self.graph, seeds, classes);
+        let p = random_walk(&self.graph, &cores, classes)?;
+        let mut labels = argmax(&p);
+        snap_borders(&self.mesh, &self.graph, &p, &cores, BORDER_COST, &mut labels);
+        merge_seedless_regions(&self.graph, &mut labels, &cores);
         Ok(labels)
     }
 

@@ -1,0 +1,119 @@
+use super::max_flow::FlowNetwork;
+use super::{crease_distance, FaceGraph};
+use crate::mesh::trimesh::{norm, sub};
+use crate::mesh::{LoadedMesh, NO_FACE};
+use nalgebra::DMatrix;
+
+/// Only faces this near a border (as a share of √(surface area)) may change label: the cut
+/// moves borders, it does not redraw them, and a band keeps it fast on large meshes.
+const BAND: f64 = 0.05;
+
+/// Borders moved onto short creases: α-expansion (Boykov et al. 2001) of
+/// E = Σ_f a_f·(−ln p_f(l_f)) + λ Σ_{f~g, l_f≠l_g} length_fg·w_fg, with areas a and lengths
+/// relative to the surface (a / A, length / √A). `p`: #F×K label probabilities; `labels`: #F,
+/// the start, changed in place; `fixed` (face, label) faces keep their label.
+pub fn snap_borders(mesh: &LoadedMesh, graph: &FaceGraph, p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
+    let areas = mesh.welded.mesh.face_areas();
+    let total: f64 = areas.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    let unary = |f: usize, l: u32| areas[f] / total * -p[(f, l as usize)].clamp(1e-6, 1.0).ln();
+    let node = band_nodes(mesh, graph, labels, fixed, BAND * total.sqrt());
+    let active: Vec<usize> = (0..labels.len()).filter(|&f| node[f] != u32::MAX).collect();
+    if active.is_empty() {
+        return;
+    }
+    let pairs = weighted_pairs(mesh, graph, lambda / total.sqrt());
+    for _sweep in 0..2 {
+        let mut changed = false;
+        for alpha in 0..p.ncols() as u32 {
+            let mut net = FlowNetwork::new(active.len());
+            for (v, &f) in active.iter().enumerate() {
+                if labels[f] != alpha {
+                    net.add_terminal(v, unary(f, alpha), unary(f, labels[f]));
+                }
+            }
+            for &(f, g, c) in &pairs {
+                add_border_cost(&mut net, &node, labels, alpha, f, g, c);
+            }
+            let keep = net.min_cut();
+            for (v, &f) in active.iter().enumerate() {
+                if !keep[v] && labels[f] != alpha {
+                    labels[f] = alpha;
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+}
+
+/// Node index (#F, `u32::MAX` for faces that keep their label) of every free face within
+/// `reach` of a border.
+fn band_nodes(mesh: &LoadedMesh, graph: &FaceGraph, labels: &[u32], fixed: &[(usize, u32)], reach: f64) -> Vec<u32> {
+    let on_border: Vec<usize> = (0..labels.len())
+        .filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| labels[g as usize] != labels[f]))
+        .collect();
+    let near = crease_distance(&mesh.welded.mesh, graph, &on_border, 0.0);
+    let mut node = vec![0u32; labels.len()];
+    for &(f, _) in fixed {
+        node[f] = u32::MAX;
+    }
+    let mut next = 0;
+    for f in 0..labels.len() {
+        node[f] = if node[f] == 0 && near[f] <= reach {
+            next += 1;
+            next - 1
+        } else {
+            u32::MAX
+        };
+    }
+    node
+}
+
+/// The Potts border cost `c` between faces f and g in the expansion move of `alpha`: a pair
+/// term if both may move, a unary one if only one may (x = 1: the face switches to α).
+fn add_border_cost(net: &mut FlowNetwork, node: &[u32], labels: &[u32], alpha: u32, f: usize, g: usize, c: f64) {
+    let (lf, lg) = (labels[f], labels[g]);
+    let cost = |a: u32, b: u32| if a != b { c } else { 0.0 };
+    match (node[f], node[g]) {
+        (u32::MAX, u32::MAX) => {}
+        (v, u32::MAX) => switch_cost(net, v as usize, cost(alpha, lg) - cost(lf, lg)),
+        (u32::MAX, v) => switch_cost(net, v as usize, cost(lf, alpha) - cost(lf, lg)),
+        (vf, vg) => {
+            // E00 = a, E01 = b, E10 = d, E11 = 0, by Kolmogorov–Zabih:
+            // a + (d − a)·x_f − d·x_g + (b + d − a)·(1 − x_f)·x_g.
+            let (a, b, d) = (cost(lf, lg), cost(lf, alpha), cost(alpha, lg));
+            switch_cost(net, vf as usize, d - a);
+            switch_cost(net, vg as usize, -d);
+            net.add_edge(vf as usize, vg as usize, b + d - a, 0.0);
+        }
+    }
+}
+
+/// Adds cost `k` to node v's switching (k > 0), or −k to its keeping (k < 0), up to a constant.
+fn switch_cost(net: &mut FlowNetwork, v: usize, k: f64) {
+    if k > 0.0 {
+        net.add_terminal(v, k, 0.0);
+    } else if k < 0.0 {
+        net.add_terminal(v, 0.0, -k);
+    }
+}
+
+/// Each adjacent face pair once: (f, g, scale·shared edge length·crease weight).
+fn weighted_pairs(mesh: &LoadedMesh, graph: &FaceGraph, scale: f64) -> Vec<(usize, usize, f64)> {
+    let m = &mesh.welded.mesh;
+    let mut out = Vec::new();
+    for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
+        let corners = m.corners(f);
+        for (k, &g) in across.iter().enumerate() {
+            if g == NO_FACE || g as usize <= f {
+                continue;
+            }
+            let g = g as usize;
+            let Some(&(_, w)) = graph.neighbours[f].iter().find(|x| x.0 as usize == g) else { continue };
+            out.push((f, g, scale * norm(sub(corners[k], corners[(k + 1) % 3])) * w));
+        }
+    }
+    out
+}
