@@ -476,6 +476,8 @@ window.lunette = {
   },
   seeds: () => [...state.seeds.entries()],
   result: () => state.result && [...state.result],
+  /** Makes the worker run out of memory, as a mesh too large for this browser would. */
+  exhaustWorkerMemory: () => state.worker.postMessage({ type: 'exhaust-memory' }),
   /** Milliseconds per orbit step and redraw, over `n` frames (ends with a GPU readback). */
   async benchFrames(n) {
     const start = performance.now();

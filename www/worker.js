@@ -1,8 +1,8 @@
 // The segmentation worker: the wasm core runs here so the page never freezes. Messages in:
 // {type: 'open', names, contents} | {type: 'sample', resolution} | {type: 'segment', faces,
-// labels, classes, method} | {type: 'transfer', template}. Messages out: progress, ready,
-// labels, transferred, error.
-import init, { SegmentSession } from './pkg/lunette.js';
+// labels, classes, method} | {type: 'transfer', template} | {type: 'exhaust-memory'} (the
+// out-of-memory test). Messages out: progress, ready, labels, transferred, error.
+import init, { SegmentSession, exhaust_memory } from './pkg/lunette.js';
 
 let session = null;
 
@@ -34,6 +34,8 @@ self.onmessage = async ({ data }) => {
       const out = session.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
       template.free();
       postMessage({ type: 'transferred', labels: out.labels, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
+    } else if (data.type === 'exhaust-memory') {
+      exhaust_memory();
     } else if (data.type === 'segment') {
       if (!session) throw new Error('the mesh is still being prepared');
       progress('labelling', 0.5);

@@ -88,3 +88,8 @@ fn rms_radius(points: &[[f64; 3]]) -> f64 {
     let c: [f64; 3] = std::array::from_fn(|k| points.iter().map(|p| p[k]).sum::<f64>() / n);
     (points.iter().map(|p| (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>()).sum::<f64>() / n).sqrt()
 }
+
+/// How carried seeds become labels. They are kept only away from the template's borders, and
+/// across such gaps the crease walk places borders better than the default (the page's posed
+/// frame: 0.916 by the default, above 0.97 by the crease walk).
+pub const TRANSFER_METHOD: super::Method = super::Method::CreaseWalk;

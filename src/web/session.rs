@@ -1,6 +1,6 @@
 use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, NoFiles};
-use crate::segment::{transfer_seeds, Method, Segmenter, TransferRule};
+use crate::segment::{transfer_seeds, Method, Segmenter, TransferRule, TRANSFER_METHOD};
 use crate::spectral::EigsOptions;
 use wasm_bindgen::prelude::*;
 
@@ -56,7 +56,7 @@ impl SegmentSession {
             return Err(JsError::new("the template's labels do not fit the template mesh"));
         }
         let (seeds, _) = transfer_seeds(&template.segmenter, &labels, &self.segmenter, TransferRule::Nearest);
-        let result = self.segmenter.segment(&seeds, classes, Method::Default).map_err(|e| JsError::new(&e.to_string()))?;
+        let result = self.segmenter.segment(&seeds, classes, TRANSFER_METHOD).map_err(|e| JsError::new(&e.to_string()))?;
         let out = js_sys::Object::new();
         let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
         let _ = set("labels", js_sys::Uint32Array::from(result.as_slice()).into());
@@ -68,5 +68,15 @@ impl SegmentSession {
     /// Surface area of each welded face (#F), for the share of each label.
     pub fn areas(&self) -> Vec<f64> {
         self.segmenter.areas.clone()
+    }
+}
+
+/// Allocates until the wasm memory cannot grow, as a mesh too large for the browser would: the
+/// allocation failure traps. For the page's test that a worker out of memory is replaced.
+#[wasm_bindgen]
+pub fn exhaust_memory() {
+    let mut held: Vec<Vec<u8>> = Vec::new();
+    loop {
+        held.push(Vec::with_capacity(256 << 20));
     }
 }

@@ -218,6 +218,26 @@ test('a broken file shows an error and keeps the mesh on screen', async () => {
   assert.equal(await number('faces'), before);
 });
 
+test('a worker that runs out of memory is reported and replaced; seeds survive, Segment works', async () => {
+  const { page } = session;
+  const faces = await number('faces');
+  for (let k = 0; k < 12; k++) {
+    await page.keyboard.press(String(1 + (k % 2)));
+    const { x, y } = await page.evaluate((f) => window.lunette.screenPointOf(f), Math.floor(((k + 0.5) * faces) / 12));
+    await page.mouse.click(x, y);
+  }
+  await page.waitForFunction(() => new Set(window.lunette.seeds().map(([, l]) => l)).size >= 2);
+  const before = await page.evaluate(() => window.lunette.seeds());
+  await page.evaluate(() => window.lunette.exhaustWorkerMemory());
+  await page.getByRole('alert').filter({ hasText: 'restarted, your seeds are kept' }).waitFor({ timeout: 120000 });
+  assert.deepEqual(await page.evaluate(() => window.lunette.seeds()), before);
+  await page.getByRole('button', { name: 'Segment' }).click();
+  await page.getByRole('status').filter({ hasText: 'Segmented' }).waitFor({ timeout: 120000 });
+  const result = await page.evaluate(() => window.lunette.result());
+  assert.equal(result.length, faces);
+  for (const [f, l] of before) assert.equal(result[f], l, `seed face ${f} keeps label ${l}`);
+});
+
 test('no request left the page origin and nothing threw', async () => {
   const foreign = session.requests.filter((u) => !u.startsWith(session.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
