@@ -1,15 +1,12 @@
 use super::FaceGraph;
 use crate::mesh::trimesh::{norm, sub};
-use crate::mesh::TriMesh;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 /// Distance (#F) from the nearest of `sources` (faces) along the face graph: centroid-to-centroid
-/// length plus `penalty`·√(surface area) per unit of crease strength crossed (−ln w of the
+/// length (`centroids`: #F×3) plus `detour` per unit of crease strength crossed (−ln w of the
 /// graph's weight), so that a crease counts as a detour.
-pub fn crease_distance(mesh: &TriMesh, graph: &FaceGraph, sources: &[usize], penalty: f64) -> Vec<f64> {
-    let centroids = mesh.centroids();
-    let detour = mesh.face_areas().iter().sum::<f64>().sqrt() * penalty;
+pub fn crease_distance(centroids: &[[f64; 3]], graph: &FaceGraph, sources: &[usize], detour: f64) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; graph.neighbours.len()];
     let mut heap = BinaryHeap::new();
     for &f in sources {

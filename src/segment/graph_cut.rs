@@ -55,7 +55,7 @@ fn band_nodes(mesh: &LoadedMesh, graph: &FaceGraph, labels: &[u32], fixed: &[(us
     let on_border: Vec<usize> = (0..labels.len())
         .filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| labels[g as usize] != labels[f]))
         .collect();
-    let near = crease_distance(&mesh.welded.mesh, graph, &on_border, 0.0);
+    let near = crease_distance(&mesh.welded.mesh.centroids(), graph, &on_border, 0.0);
     let mut node = vec![0u32; labels.len()];
     for &(f, _) in fixed {
         node[f] = u32::MAX;

@@ -13,10 +13,12 @@ const NEARER: f64 = 0.25;
 /// 1/`NEARER` times nearer than the next: seeds with the extent of the part they sit on, so that
 /// a large part seeded sparsely is not out-walked by a small part seeded densely. `mesh`: #F faces.
 pub fn nearest_seed_cores(mesh: &TriMesh, graph: &FaceGraph, seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
+    let centroids = mesh.centroids();
+    let detour = CREASE_PENALTY * mesh.face_areas().iter().sum::<f64>().sqrt();
     let distances: Vec<Vec<f64>> = (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
-            crease_distance(mesh, graph, &own, CREASE_PENALTY)
+            crease_distance(&centroids, graph, &own, detour)
         })
         .collect();
     let mut cores = seeds.to_vec();
