@@ -43,14 +43,18 @@ function onBothBuilds(name, args) {
   });
 }
 
+/** A Markdown table under `title`: `header` names the columns after "build", `cells` gives a row's. */
+function table(title, header, rows, cells) {
+  return [title, '', `| build | ${header.join(' | ')} |`, `|---|${'---:|'.repeat(header.length)}`, ...rows.map((r) => `| ${r.build} | ${cells(r).join(' | ')} |`)];
+}
+
 const rows = onBothBuilds('frame', ['segment', mesh, '--seeds', seedsFile]);
-const lines = [
+const lines = table(
   `Generated frame, resolution ${RESOLUTION}: ${truth.length} faces, ${seeds.length} seeds.`,
-  '',
-  '| build | read s | spectrum s | labelling (each re-segment) s | total s | face accuracy |',
-  '|---|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.build} | ${r.read.toFixed(2)} | ${r.spectrum.toFixed(2)} | ${r.segment.toFixed(3)} | ${r.total.toFixed(2)} | ${r.accuracy.toFixed(4)} |`),
-];
+  ['read s', 'spectrum s', 'labelling (each re-segment) s', 'total s', 'face accuracy'],
+  rows,
+  (r) => [r.read.toFixed(2), r.spectrum.toFixed(2), r.segment.toFixed(3), r.total.toFixed(2), r.accuracy.toFixed(4)],
+);
 fs.writeFileSync(path.join(out, 'segment.md'), lines.join('\n') + '\n');
 console.log(lines.join('\n'));
 
@@ -60,13 +64,11 @@ const template = path.join(out, 'frame-150.glb');
 const templateLabels = path.join(out, 'frame-150.seg');
 run(lunette, ['generate', '--resolution', '150', '--out', template, '--labels-out', templateLabels]);
 const transferRows = onBothBuilds('transfer', ['transfer', '--source', template, '--source-labels', templateLabels, '--target', mesh]);
-const transferLines = [
-  '',
+const transferLines = ['', ...table(
   `Transfer: template frame at resolution 150 with its true labels → the ${truth.length}-face frame.`,
-  '',
-  '| build | template s | target spectrum s | align + carry + segment s | total s | face accuracy |',
-  '|---|---:|---:|---:|---:|---:|',
-  ...transferRows.map((r) => `| ${r.build} | ${r.source.toFixed(2)} | ${r.target_spectrum.toFixed(2)} | ${r.transfer_and_segment.toFixed(2)} | ${r.total.toFixed(2)} | ${r.accuracy.toFixed(4)} |`),
-];
+  ['template s', 'target spectrum s', 'align + carry + segment s', 'total s', 'face accuracy'],
+  transferRows,
+  (r) => [r.source.toFixed(2), r.target_spectrum.toFixed(2), r.transfer_and_segment.toFixed(2), r.total.toFixed(2), r.accuracy.toFixed(4)],
+)];
 fs.appendFileSync(path.join(out, 'segment.md'), transferLines.join('\n') + '\n');
 console.log(transferLines.join('\n'));

@@ -4,9 +4,10 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 /// Distance (#F) from the nearest of `sources` (faces) along the face graph: centroid-to-centroid
-/// length (`centroids`: #F×3) plus `detour` per unit of crease strength crossed (−ln w of the
-/// graph's weight), so that a crease counts as a detour.
-pub fn crease_distance(centroids: &[[f64; 3]], graph: &FaceGraph, sources: &[usize], detour: f64) -> Vec<f64> {
+/// length plus `detour` per unit of crease strength crossed (−ln w of the graph's weight), so
+/// that a crease counts as a detour.
+pub fn crease_distance(graph: &FaceGraph, sources: &[usize], detour: f64) -> Vec<f64> {
+    let centroids = &graph.centroids;
     let mut dist = vec![f64::INFINITY; graph.neighbours.len()];
     let mut heap = BinaryHeap::new();
     for &f in sources {

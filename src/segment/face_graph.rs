@@ -8,6 +8,19 @@ use crate::mesh::{LoadedMesh, TriMesh};
 pub struct FaceGraph {
     /// #F lists of (neighbour face, weight).
     pub neighbours: Vec<Vec<(u32, f64)>>,
+    /// #E: each pair of neighbours once.
+    pub edges: Vec<FaceEdge>,
+    /// #F×3: where the nodes sit (face centroids).
+    pub centroids: Vec<[f64; 3]>,
+}
+
+/// Two faces across a mesh edge.
+#[derive(Debug, Clone, Copy)]
+pub struct FaceEdge {
+    pub faces: [u32; 2],
+    pub weight: f64,
+    /// The length of the mesh edge they share.
+    pub length: f64,
 }
 
 /// Lai et al.'s weighting: bending across a convex edge costs a fifth of a concave one.
@@ -24,15 +37,17 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let outward = outward_signs(mesh);
     let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f).map(|c| c * outward[f])).collect();
     let centroids = m.centroids();
-    let mut pairs: Vec<(u32, u32, f64)> = Vec::new();
+    let mut pairs: Vec<(u32, u32, f64, f64)> = Vec::new();
     for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
-        for &g in across {
+        let corners = m.corners(f);
+        for (k, &g) in across.iter().enumerate() {
             if g != NO_FACE && (g as usize) > f {
                 let g = g as usize;
                 let cos = dot(normals[f], normals[g]).clamp(-1.0, 1.0);
                 let concave = dot(sub(centroids[g], centroids[f]), normals[f]) > 0.0;
                 let eta = if concave { 1.0 } else { convex_factor };
-                pairs.push((f as u32, g as u32, eta * (1.0 - cos)));
+                let length = norm(sub(corners[k], corners[(k + 1) % 3]));
+                pairs.push((f as u32, g as u32, eta * (1.0 - cos), length));
             }
         }
     }
@@ -41,12 +56,14 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let bent: Vec<f64> = pairs.iter().map(|p| p.2).filter(|&d| d > 1e-12).collect();
     let mean = bent.iter().sum::<f64>() / bent.len().max(1) as f64;
     let mut neighbours = vec![Vec::new(); m.face_count()];
-    for (f, g, d) in pairs {
-        let w = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
-        neighbours[f as usize].push((g, w));
-        neighbours[g as usize].push((f, w));
+    let mut edges = Vec::with_capacity(pairs.len());
+    for (f, g, d, length) in pairs {
+        let weight = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
+        neighbours[f as usize].push((g, weight));
+        neighbours[g as usize].push((f, weight));
+        edges.push(FaceEdge { faces: [f, g], weight, length });
     }
-    FaceGraph { neighbours }
+    FaceGraph { neighbours, edges, centroids }
 }
 
 fn unit_normal(m: &TriMesh, f: usize) -> [f64; 3] {

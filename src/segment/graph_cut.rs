@@ -1,7 +1,5 @@
 use super::max_flow::FlowNetwork;
 use super::{crease_distance, FaceGraph};
-use crate::mesh::trimesh::{norm, sub};
-use crate::mesh::{LoadedMesh, NO_FACE};
 use nalgebra::DMatrix;
 
 /// Only faces this near a border (as a share of √(surface area)) may change label, which keeps
@@ -9,20 +7,28 @@ use nalgebra::DMatrix;
 /// every face free; 56k-face frame natively 0.3 s against 1.7 s per re-segment).
 const BAND: f64 = 0.05;
 
+/// A face that keeps its label in the cut.
+const FIXED: u32 = u32::MAX;
+
 /// Borders moved onto short creases: α-expansion (Boykov et al. 2001) of
 /// E = Σ_f a_f·(−ln p_f(l_f)) + λ Σ_{f~g, l_f≠l_g} length_fg·w_fg, with areas a and lengths
-/// relative to the surface (a / A, length / √A). `p`: #F×K label probabilities; `labels`: #F,
-/// the start, changed in place; `fixed` (face, label) faces keep their label.
-pub fn snap_borders(mesh: &LoadedMesh, graph: &FaceGraph, p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
-    let areas = mesh.welded.mesh.face_areas();
+/// relative to the surface (a / A, length / √A). `areas`: #F; `p`: #F×K label probabilities;
+/// `labels`: #F, the start, changed in place; `fixed` (face, label) faces keep their label.
+pub fn snap_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
     let total: f64 = areas.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let unary = |f: usize, l: u32| areas[f] / total * -p[(f, l as usize)].clamp(1e-6, 1.0).ln();
-    let node = band_nodes(mesh, graph, labels, fixed, BAND * total.sqrt());
-    let active: Vec<usize> = (0..labels.len()).filter(|&f| node[f] != u32::MAX).collect();
+    let node = band_nodes(graph, labels, fixed, BAND * total.sqrt());
+    let active: Vec<usize> = (0..labels.len()).filter(|&f| node[f] != FIXED).collect();
     if active.is_empty() {
         return;
     }
-    let pairs = weighted_pairs(mesh, graph, lambda / total.sqrt());
+    let scale = lambda / total.sqrt();
+    let pairs: Vec<(usize, usize, f64)> = graph
+        .edges
+        .iter()
+        .map(|e| (e.faces[0] as usize, e.faces[1] as usize, scale * e.length * e.weight))
+        .filter(|&(f, g, _)| node[f] != FIXED || node[g] != FIXED)
+        .collect();
     for _sweep in 0..2 {
         let mut changed = false;
         for alpha in 0..p.ncols() as u32 {
@@ -49,27 +55,25 @@ pub fn snap_borders(mesh: &LoadedMesh, graph: &FaceGraph, p: &DMatrix<f64>, fixe
     }
 }
 
-/// Node index (#F, `u32::MAX` for faces that keep their label) of every free face within
-/// `reach` of a border.
-fn band_nodes(mesh: &LoadedMesh, graph: &FaceGraph, labels: &[u32], fixed: &[(usize, u32)], reach: f64) -> Vec<u32> {
+/// Node index (#F; `FIXED` for faces that keep their label) of every face not in `fixed`
+/// within `reach` of a border.
+fn band_nodes(graph: &FaceGraph, labels: &[u32], fixed: &[(usize, u32)], reach: f64) -> Vec<u32> {
     let on_border: Vec<usize> = (0..labels.len())
         .filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| labels[g as usize] != labels[f]))
         .collect();
-    let near = crease_distance(&mesh.welded.mesh.centroids(), graph, &on_border, 0.0);
-    let mut node = vec![0u32; labels.len()];
-    for &(f, _) in fixed {
-        node[f] = u32::MAX;
-    }
+    let near = crease_distance(graph, &on_border, 0.0);
+    let mut is_fixed = vec![false; labels.len()];
+    fixed.iter().for_each(|&(f, _)| is_fixed[f] = true);
     let mut next = 0;
-    for f in 0..labels.len() {
-        node[f] = if node[f] == 0 && near[f] <= reach {
+    (0..labels.len())
+        .map(|f| {
+            if is_fixed[f] || near[f] > reach {
+                return FIXED;
+            }
             next += 1;
             next - 1
-        } else {
-            u32::MAX
-        };
-    }
-    node
+        })
+        .collect()
 }
 
 /// The Potts border cost `c` between faces f and g in the expansion move of `alpha`: a pair
@@ -78,9 +82,9 @@ fn add_border_cost(net: &mut FlowNetwork, node: &[u32], labels: &[u32], alpha: u
     let (lf, lg) = (labels[f], labels[g]);
     let cost = |a: u32, b: u32| if a != b { c } else { 0.0 };
     match (node[f], node[g]) {
-        (u32::MAX, u32::MAX) => {}
-        (v, u32::MAX) => switch_cost(net, v as usize, cost(alpha, lg) - cost(lf, lg)),
-        (u32::MAX, v) => switch_cost(net, v as usize, cost(lf, alpha) - cost(lf, lg)),
+        (FIXED, FIXED) => {}
+        (v, FIXED) => switch_cost(net, v as usize, cost(alpha, lg) - cost(lf, lg)),
+        (FIXED, v) => switch_cost(net, v as usize, cost(lf, alpha) - cost(lf, lg)),
         (vf, vg) => {
             // E00 = a, E01 = b, E10 = d, E11 = 0, by Kolmogorov–Zabih:
             // a + (d − a)·x_f − d·x_g + (b + d − a)·(1 − x_f)·x_g.
@@ -99,22 +103,4 @@ fn switch_cost(net: &mut FlowNetwork, v: usize, k: f64) {
     } else if k < 0.0 {
         net.add_terminal(v, 0.0, -k);
     }
-}
-
-/// Each adjacent face pair once: (f, g, scale·shared edge length·crease weight).
-fn weighted_pairs(mesh: &LoadedMesh, graph: &FaceGraph, scale: f64) -> Vec<(usize, usize, f64)> {
-    let m = &mesh.welded.mesh;
-    let mut out = Vec::new();
-    for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
-        let corners = m.corners(f);
-        for (k, &g) in across.iter().enumerate() {
-            if g == NO_FACE || g as usize <= f {
-                continue;
-            }
-            let g = g as usize;
-            let Some(&(_, w)) = graph.neighbours[f].iter().find(|x| x.0 as usize == g) else { continue };
-            out.push((f, g, scale * norm(sub(corners[k], corners[(k + 1) % 3])) * w));
-        }
-    }
-    out
 }

@@ -24,7 +24,7 @@ pub use align::{align, Similarity};
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::crease_distance;
 pub use error::SegmentError;
-pub use face_graph::{face_graph, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
+pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use graph_cut::snap_borders;
 pub use method::Method;
 pub use model::{model_features, TrainedModel};

@@ -1,5 +1,4 @@
 use super::{crease_distance, FaceGraph};
-use crate::mesh::TriMesh;
 
 /// A crease costs as much as this share of √(surface area) of detour (`lunette eval`: 0.01 →
 /// 0.9785 / 0.9429, 0.003 → 0.9791 / 0.9523, 0.001 → 0.9788 / 0.9511, all with the rest of
@@ -11,14 +10,13 @@ const NEARER: f64 = 0.25;
 
 /// The seeds (face, label) plus every face whose nearest label by crease distance is at least
 /// 1/`NEARER` times nearer than the next: seeds with the extent of the part they sit on, so that
-/// a large part seeded sparsely is not out-walked by a small part seeded densely. `mesh`: #F faces.
-pub fn nearest_seed_cores(mesh: &TriMesh, graph: &FaceGraph, seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
-    let centroids = mesh.centroids();
-    let detour = CREASE_PENALTY * mesh.face_areas().iter().sum::<f64>().sqrt();
+/// a large part seeded sparsely is not out-walked by a small part seeded densely. `areas`: #F.
+pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
+    let detour = CREASE_PENALTY * areas.iter().sum::<f64>().sqrt();
     let distances: Vec<Vec<f64>> = (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
-            crease_distance(&centroids, graph, &own, detour)
+            crease_distance(graph, &own, detour)
         })
         .collect();
     let mut cores = seeds.to_vec();

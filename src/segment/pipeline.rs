@@ -67,10 +67,10 @@ impl Segmenter {
     /// The default method: a crease-aware walk from the seeds grown over the faces clearly
     /// nearest them, borders snapped onto short creases by a graph cut, seedless islands merged.
     fn walk_and_snap(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let cores = nearest_seed_cores(&self.mesh.welded.mesh, &self.graph, seeds, classes);
+        let cores = nearest_seed_cores(&self.graph, &self.areas, seeds, classes);
         let p = random_walk(&self.graph, &cores, classes)?;
         let mut labels = argmax(&p);
-        snap_borders(&self.mesh, &self.graph, &p, &cores, BORDER_COST, &mut labels);
+        snap_borders(&self.graph, &self.areas, &p, &cores, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, &cores);
         Ok(labels)
     }
