@@ -227,6 +227,12 @@ test('a worker that runs out of memory is reported and replaced; seeds survive, 
     await page.mouse.click(x, y);
   }
   await page.waitForFunction(() => new Set(window.lunette.seeds().map(([, l]) => l)).size >= 2);
+  // Picks resolve a few frames after their click: wait until the last one has landed.
+  for (let last = -1, still = 0; still < 5; await page.waitForTimeout(200)) {
+    const n = await page.evaluate(() => window.lunette.seeds().length);
+    still = n === last ? still + 1 : 0;
+    last = n;
+  }
   const before = await page.evaluate(() => window.lunette.seeds());
   await page.evaluate(() => window.lunette.exhaustWorkerMemory());
   await page.getByRole('alert').filter({ hasText: 'restarted, your seeds are kept' }).waitFor({ timeout: 120000 });
