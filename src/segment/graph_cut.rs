@@ -4,7 +4,8 @@ use nalgebra::DMatrix;
 
 /// Only faces this near a border (as a share of √(surface area)) may change label, which keeps
 /// the cut fast on large meshes (`lunette eval`: 0.9790 / 0.9427 against 0.9791 / 0.9523 with
-/// every face free; 56k-face frame natively 0.3 s against 1.7 s per re-segment).
+/// every face free, 0.9791 / 0.9486 at 0.1; a re-segment of the 56k-face frame in wasm:
+/// 0.18 s at 0.05, 0.33 s at 0.1 — over the 0.3 s allowed).
 const BAND: f64 = 0.05;
 
 /// A face that keeps its label in the cut.
