@@ -51,11 +51,12 @@ fn generated_frame_labels_are_recovered() {
     assert_eq!(mesh.welded.mesh.face_count(), frame.mesh.face_count());
     let s = segmenter(mesh);
     // The generator's borders sit on smooth blends, not creases: the crease walk recovers them,
-    // the default (which moves borders onto creases, as people draw them) comes close.
+    // the default (which moves borders onto creases, as people draw them) comes close (0.989).
     let walk = score(&s, &frame.labels, 10, 3, Method::CreaseWalk);
     assert!(walk >= 0.99, "generator truth recovered at {walk} by the crease walk");
     let default = score(&s, &frame.labels, 10, 3, Method::Default);
-    assert!(default >= 0.975, "generator truth recovered at {default} by the default");
+
+    assert!(default >= 0.985, "generator truth recovered at {default} by the default");
 }
 
 #[test]

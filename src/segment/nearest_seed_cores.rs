@@ -1,22 +1,34 @@
 use super::{crease_distance, FaceGraph};
+use crate::mesh::trimesh::{norm, sub};
 
 /// A crease costs as much as this share of √(surface area) of detour (`lunette eval`: 0.01 →
 /// 0.9785 / 0.9429, 0.003 → 0.9791 / 0.9523, 0.001 → 0.9788 / 0.9511, all with the rest of
 /// the default method).
 const CREASE_PENALTY: f64 = 0.003;
 /// A face joins a label's core when that label's seeds are this much nearer than any other's
-/// (0.15 → 0.979 / 0.940, 0.25 → 0.979 / 0.952, 0.5 → 0.973 / 0.923 with penalty 0.01).
-const NEARER: f64 = 0.25;
+/// (`lunette eval`, with spread scaling: 0.1 → 0.9803 / 0.9513, 0.2 → 0.9802 / 0.9529, 0.25 →
+/// 0.9793 / 0.9520, 0.33 → 0.9787 / 0.9490; the cut then banded at 0.05).
+const NEARER: f64 = 0.2;
+/// Distances to a label's seeds are divided by √(their spread): a user spreads seeds over a
+/// large part and bunches them on a small one, so a far face is likelier the large part's
+/// (0 → 0.9790 / 0.9427, 0.3 → 0.9792 / 0.9520, 0.5 → 0.9793 / 0.9520, 1 → 0.9796 / 0.9440).
+const SPREAD_EXPONENT: f64 = 0.5;
+/// The least spread, as a share of √(surface area), so that one seed is not a point
+/// (0.005, 0.02, 0.05: within 0.0002 of each other).
+const LEAST_SPREAD: f64 = 0.02;
 
-/// The seeds (face, label) plus every face whose nearest label by crease distance is at least
-/// 1/`NEARER` times nearer than the next: seeds with the extent of the part they sit on, so that
-/// a large part seeded sparsely is not out-walked by a small part seeded densely. `areas`: #F.
+/// The seeds (face, label) plus every face whose nearest label by crease distance (scaled by
+/// the spread of the label's seeds) is at least 1/`NEARER` times nearer than the next: seeds
+/// with the extent of the part they sit on, so that a large part seeded sparsely is not
+/// out-walked by a small part seeded densely. `areas`: #F.
 pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
-    let detour = CREASE_PENALTY * areas.iter().sum::<f64>().sqrt();
+    let root_area = areas.iter().sum::<f64>().sqrt();
+    let detour = CREASE_PENALTY * root_area;
     let distances: Vec<Vec<f64>> = (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
-            crease_distance(graph, &own, detour)
+            let scale = spread(&graph.centroids, &own).max(LEAST_SPREAD * root_area).powf(-SPREAD_EXPONENT);
+            crease_distance(graph, &own, detour).into_iter().map(|d| d * scale).collect()
         })
         .collect();
     let mut cores = seeds.to_vec();
@@ -35,4 +47,17 @@ pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32
         }
     }
     cores
+}
+
+/// Mean distance from each of `faces` to the nearest other of them, between centroids (#F×3
+/// `centroids`); 0 for fewer than two. Nearest neighbours, not the distance from the mean, so
+/// that a label on two far-apart pieces (both tenons) still spreads as far as one piece.
+fn spread(centroids: &[[f64; 3]], faces: &[usize]) -> f64 {
+    if faces.len() < 2 {
+        return 0.0;
+    }
+    let nearest = |&f: &usize| {
+        faces.iter().filter(|&&g| g != f).map(|&g| norm(sub(centroids[f], centroids[g]))).fold(f64::INFINITY, f64::min)
+    };
+    faces.iter().map(nearest).sum::<f64>() / faces.len() as f64
 }

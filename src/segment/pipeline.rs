@@ -10,7 +10,8 @@ use std::cell::OnceCell;
 /// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
 /// λ of the graph cut (`lunette eval`, with the rest of the default: 0 → 0.9739 / 0.9312,
-/// 0.3 → 0.9791 / 0.9523, 0.6 → 0.9790 / 0.9515).
+/// 0.3 → 0.9791 / 0.9523, 0.6 → 0.9790 / 0.9515 before seed spread and the unbanded cut;
+/// with them 0.3 → 0.9800 / 0.9566, 0.6 → 0.9796 / 0.9565).
 const BORDER_COST: f64 = 0.3;
 
 /// A mesh ready to segment: its spectrum, face graphs and features are computed once and
