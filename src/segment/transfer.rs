@@ -89,7 +89,7 @@ fn rms_radius(points: &[[f64; 3]]) -> f64 {
     (points.iter().map(|p| (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>()).sum::<f64>() / n).sqrt()
 }
 
-/// How carried seeds become labels. They are kept only away from the template's borders, and
-/// across such gaps the crease walk places borders better than the default (the page's posed
-/// frame: 0.916 by the default, above 0.97 by the crease walk).
-pub const TRANSFER_METHOD: super::Method = super::Method::CreaseWalk;
+/// How carried seeds become labels: the default, now that it scales distances by the seeds'
+/// spread (posed PSB 41: 0.9893 nearest / 0.9919 eigen rule, against 0.9889 / 0.9911 by the
+/// crease walk; generated frames 0.9962 against 0.9954).
+pub const TRANSFER_METHOD: super::Method = super::Method::Default;
