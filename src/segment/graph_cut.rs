@@ -57,11 +57,7 @@ pub fn snap_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &
 fn free_nodes(faces: usize, fixed: &[(usize, u32)]) -> Vec<u32> {
     let mut node = vec![0; faces];
     fixed.iter().for_each(|&(f, _)| node[f] = FIXED);
-    let mut next = 0;
-    for n in node.iter_mut().filter(|n| **n != FIXED) {
-        *n = next;
-        next += 1;
-    }
+    node.iter_mut().filter(|n| **n != FIXED).zip(0..).for_each(|(n, i)| *n = i);
     node
 }
 
