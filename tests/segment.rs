@@ -38,9 +38,9 @@ fn human_segmentations_are_recovered_from_seeds() {
         let default = score(&s, &truth, 10, 3, Method::Default);
         let walk = score(&s, &truth, 10, 3, Method::RandomWalk);
         let report = score(&s, &truth, 10, 3, Method::Report);
-        assert!(default >= 0.95, "{id}: default {default}");
+        assert!(default >= 0.98, "{id}: default {default}");
         assert!(default >= walk - 0.005, "{id}: default {default} below random walk {walk}");
-        assert!(report > 0.5, "{id}: report {report}");
+        assert!(report > 0.85, "{id}: report {report}");
     }
 }
 

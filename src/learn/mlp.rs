@@ -10,11 +10,20 @@ pub struct MlpOptions {
     pub learning_rate: f64,
     pub weight_decay: f64,
     pub seed: u64,
+    /// Standardise inputs by the training samples' mean and deviation. Off for inputs already
+    /// on a common scale when the samples are few: a feature nearly constant over 30 seeds
+    /// would otherwise be blown up everywhere else.
+    #[serde(default = "yes")]
+    pub standardise: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl Default for MlpOptions {
     fn default() -> Self {
-        MlpOptions { hidden: 250, steps: 250, batch: 128, learning_rate: 0.01, weight_decay: 1e-4, seed: 7 }
+        MlpOptions { hidden: 250, steps: 250, batch: 128, learning_rate: 0.01, weight_decay: 1e-4, seed: 7, standardise: true }
     }
 }
 
@@ -80,7 +89,7 @@ impl Mlp {
     /// Trains on N×D `x` with N labels `y` in 0..classes. Deterministic for a given seed.
     pub fn train(x: &DMatrix<f64>, y: &[u32], classes: usize, options: &MlpOptions) -> Mlp {
         let (n, d) = x.shape();
-        let (mean, scale) = standardisation(x);
+        let (mean, scale) = if options.standardise { standardisation(x) } else { (vec![0.0; d], vec![1.0; d]) };
         let xs = standardise(x, &mean, &scale);
         let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(options.seed);
         let mut uniform = |limit: f64| ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * limit;
