@@ -3,10 +3,10 @@ use super::SegmentError;
 /// How seeds become labels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// Seeds grown over the faces clearly nearest them (crease-aware distance), a random walk
-    /// from those on the crease-aware face graph (only concave bends separate), borders snapped
-    /// onto short creases by a graph cut, seedless islands merged away. The best on human
-    /// segmentations (see README).
+    /// Seeds grown over the faces clearly nearest them (crease-aware distance, scaled by how far
+    /// apart each label's seeds are), a random walk from those on the crease-aware face graph
+    /// (only concave bends separate), borders snapped onto short creases by a graph cut,
+    /// seedless islands merged away. The best on human segmentations (see README).
     Default,
     /// The previous default: the crease-aware walk from the seeds, walked again from each
     /// label's most confident tenth. Borders that follow no crease (the generator's) come out
