@@ -6,15 +6,17 @@ use crate::mesh::trimesh::{norm, sub};
 /// the default method).
 const CREASE_PENALTY: f64 = 0.003;
 /// A face joins a label's core when that label's seeds are this much nearer than any other's
-/// (`lunette eval`, with spread scaling: 0.1 → 0.9803 / 0.9513, 0.2 → 0.9802 / 0.9529, 0.25 →
-/// 0.9793 / 0.9520, 0.33 → 0.9787 / 0.9490; the cut then banded at 0.05).
+/// (`lunette eval`, measured with the spread taken from the seeds' mean and the cut banded at
+/// 0.05: 0.1 → 0.9803 / 0.9513, 0.2 → 0.9802 / 0.9529, 0.25 → 0.9793 / 0.9520, 0.33 → 0.9787 /
+/// 0.9490).
 const NEARER: f64 = 0.2;
 /// Distances to a label's seeds are divided by √(their spread): a user spreads seeds over a
 /// large part and bunches them on a small one, so a far face is likelier the large part's
-/// (0 → 0.9790 / 0.9427, 0.3 → 0.9792 / 0.9520, 0.5 → 0.9793 / 0.9520, 1 → 0.9796 / 0.9440).
+/// (`lunette eval` with the rest of the default: 0 → 0.9796 / 0.9484, 0.3 → 0.9799 / 0.9560,
+/// 0.5 → 0.9800 / 0.9566, 0.75 → 0.9805 / 0.9550, 1 → 0.9811 / 0.9515).
 const SPREAD_EXPONENT: f64 = 0.5;
 /// The least spread, as a share of √(surface area), so that one seed is not a point
-/// (0.005, 0.02, 0.05: within 0.0002 of each other).
+/// (0.005, 0.02, 0.05: within 0.0002 of each other, measured with the spread from the mean).
 const LEAST_SPREAD: f64 = 0.02;
 
 /// The seeds (face, label) plus every face whose nearest label by crease distance (scaled by

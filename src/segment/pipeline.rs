@@ -18,7 +18,9 @@ const BORDER_COST: f64 = 0.3;
 /// held small (`lunette eval`, report method: standardised, decay 1e-4 → 0.7974 / 0.5115;
 /// raw 1e-4 → 0.8644 / 0.5873; raw 0.005 → 0.9065 / 0.6776; raw 0.01 → 0.9013 / 0.7191;
 /// raw 0.03 → 0.7963 / 0.7203).
-const REPORT_MLP: MlpOptions = MlpOptions { hidden: 250, steps: 250, batch: 128, learning_rate: 0.01, weight_decay: 0.01, seed: 7, standardise: false };
+fn report_mlp() -> MlpOptions {
+    MlpOptions { weight_decay: 0.01, standardise: false, ..MlpOptions::default() }
+}
 
 /// A mesh ready to segment: its spectrum, face graphs and features are computed once and
 /// reused by every segmentation (adding a seed and segmenting again is fast).
@@ -96,7 +98,7 @@ impl Segmenter {
     fn classify(&self, features: &DMatrix<f64>, seeds: &[(usize, u32)], classes: usize) -> DMatrix<f64> {
         let x = DMatrix::from_fn(seeds.len(), features.ncols(), |r, c| features[(seeds[r].0, c)]);
         let y: Vec<u32> = seeds.iter().map(|s| s.1).collect();
-        Mlp::train(&x, &y, classes, &REPORT_MLP).predict(features)
+        Mlp::train(&x, &y, classes, &report_mlp()).predict(features)
     }
 }
 
