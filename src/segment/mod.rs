@@ -34,4 +34,4 @@ pub use pipeline::Segmenter;
 pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds, MAX_LABELS};
 pub use simulate_seeds::simulate_seeds;
-pub use transfer::{transfer_seeds, TransferRule, TRANSFER_METHOD};
+pub use transfer::{transfer_seeds, TransferRule};

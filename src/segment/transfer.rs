@@ -88,8 +88,3 @@ fn rms_radius(points: &[[f64; 3]]) -> f64 {
     let c: [f64; 3] = std::array::from_fn(|k| points.iter().map(|p| p[k]).sum::<f64>() / n);
     (points.iter().map(|p| (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>()).sum::<f64>() / n).sqrt()
 }
-
-/// How carried seeds become labels: the default, now that it scales distances by the seeds'
-/// spread (posed PSB 41: 0.9893 nearest / 0.9919 eigen rule, against 0.9889 / 0.9911 by the
-/// crease walk; generated frames 0.9962 against 0.9954).
-pub const TRANSFER_METHOD: super::Method = super::Method::Default;
