@@ -24,17 +24,28 @@ const LEAST_SPREAD: f64 = 0.02;
 /// with the extent of the part they sit on, so that a large part seeded sparsely is not
 /// out-walked by a small part seeded densely. `areas`: #F.
 pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
+    cores_from_distances(&label_distances(graph, areas, seeds, classes), seeds)
+}
+
+/// K vectors of #F: each label's crease distance from its seeds, scaled by the seeds' spread.
+fn label_distances(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<Vec<f64>> {
     let root_area = areas.iter().sum::<f64>().sqrt();
     let detour = CREASE_PENALTY * root_area;
-    let distances: Vec<Vec<f64>> = (0..classes as u32)
+    (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
             let scale = spread(&graph.centroids, &own).max(LEAST_SPREAD * root_area).powf(-SPREAD_EXPONENT);
             crease_distance(graph, &own, detour).into_iter().map(|d| d * scale).collect()
         })
-        .collect();
+        .collect()
+}
+
+/// `seeds` plus the faces whose nearest label in `distances` (K × #F) is 1/`NEARER` times
+/// nearer than the next.
+fn cores_from_distances(distances: &[Vec<f64>], seeds: &[(usize, u32)]) -> Vec<(usize, u32)> {
+    let faces = distances.first().map_or(0, |d| d.len());
     let mut cores = seeds.to_vec();
-    for f in 0..graph.neighbours.len() {
+    for f in 0..faces {
         let (mut best, mut second) = ((f64::INFINITY, 0u32), f64::INFINITY);
         for (label, d) in distances.iter().enumerate() {
             if d[f] < best.0 {
