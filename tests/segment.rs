@@ -5,7 +5,7 @@ use common::{load, psb_off, shared};
 use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
-use lunette::segment::{area_accuracy, simulate_seeds, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{area_accuracy, crease_distance, face_graph, simulate_seeds, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -109,4 +109,27 @@ fn bad_seeds_get_typed_errors() {
     assert!(Seeds::from_json("{\"labels\": 3}").is_err());
     let round = seeds(3, &[(0, 2)]);
     assert_eq!(Seeds::from_json(&round.to_json()).unwrap(), round);
+}
+
+#[test]
+fn crease_distances_are_shortest_paths() {
+    let frame = generate_frame(&FrameParams { resolution: 40, ..Default::default() });
+    let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
+    let graph = face_graph(&mesh, 0.02);
+    let detour = 0.05;
+    let sources = [0, graph.neighbours.len() / 2];
+    let d = crease_distance(&CreaseSteps::new(&graph, detour), &sources);
+    let step = |f: usize, g: usize, w: f64| {
+        let (a, b) = (graph.centroids[f], graph.centroids[g]);
+        ((0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>()).sqrt() + detour * -w.ln()
+    };
+    // Bellman's conditions: no edge shortens a distance, and every face but the sources is
+    // reached through some neighbour exactly.
+    for (f, across) in graph.neighbours.iter().enumerate() {
+        assert!(across.iter().all(|&(g, w)| d[f] <= d[g as usize] + step(g as usize, f, w) + 1e-9), "face {f}");
+        let reached = across.iter().any(|&(g, w)| (d[f] - d[g as usize] - step(g as usize, f, w)).abs() < 1e-9);
+        assert!(sources.contains(&f) || !d[f].is_finite() || reached, "face {f} at {} reached by no neighbour", d[f]);
+    }
+    assert!(sources.iter().all(|&s| d[s] == 0.0));
+    assert!(d.iter().filter(|x| x.is_finite()).count() > graph.neighbours.len() / 2);
 }

@@ -3,12 +3,38 @@ use crate::mesh::trimesh::{norm, sub};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-/// Distance (#F) from the nearest of `sources` (faces) along the face graph: centroid-to-centroid
-/// length plus `detour` per unit of crease strength crossed (−ln w of the graph's weight), so
-/// that a crease counts as a detour.
-pub fn crease_distance(graph: &FaceGraph, sources: &[usize], detour: f64) -> Vec<f64> {
-    let centroids = &graph.centroids;
-    let mut dist = vec![f64::INFINITY; graph.neighbours.len()];
+/// The face graph's edges as Dijkstra steps (CSR over #F faces): centroid-to-centroid length
+/// plus `detour` per unit of crease strength crossed (−ln w of the graph's weight), so that a
+/// crease counts as a detour. Built once and shared by every label's distances.
+pub struct CreaseSteps {
+    offsets: Vec<usize>,
+    steps: Vec<(u32, f64)>,
+}
+
+impl CreaseSteps {
+    pub fn new(graph: &FaceGraph, detour: f64) -> Self {
+        let centroids = &graph.centroids;
+        let mut offsets = Vec::with_capacity(graph.neighbours.len() + 1);
+        let mut steps = Vec::new();
+        offsets.push(0);
+        for (f, across) in graph.neighbours.iter().enumerate() {
+            for &(g, w) in across {
+                let length = norm(sub(centroids[f], centroids[g as usize]));
+                steps.push((g, length + detour * -w.max(f64::MIN_POSITIVE).ln()));
+            }
+            offsets.push(steps.len());
+        }
+        CreaseSteps { offsets, steps }
+    }
+
+    fn from(&self, f: usize) -> &[(u32, f64)] {
+        &self.steps[self.offsets[f]..self.offsets[f + 1]]
+    }
+}
+
+/// Distance (#F) from the nearest of `sources` (faces) along `steps`.
+pub fn crease_distance(steps: &CreaseSteps, sources: &[usize]) -> Vec<f64> {
+    let mut dist = vec![f64::INFINITY; steps.offsets.len() - 1];
     let mut heap = BinaryHeap::new();
     for &f in sources {
         dist[f] = 0.0;
@@ -18,9 +44,8 @@ pub fn crease_distance(graph: &FaceGraph, sources: &[usize], detour: f64) -> Vec
         if d > dist[f] {
             continue;
         }
-        for &(g, w) in &graph.neighbours[f] {
-            let g = g as usize;
-            let next = d + norm(sub(centroids[f], centroids[g])) + detour * -w.max(f64::MIN_POSITIVE).ln();
+        for &(g, cost) in steps.from(f) {
+            let (g, next) = (g as usize, d + cost);
             if next < dist[g] {
                 dist[g] = next;
                 heap.push(Reverse((Ordered(next), g)));

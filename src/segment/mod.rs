@@ -22,7 +22,7 @@ mod transfer;
 pub use accuracy::area_accuracy;
 pub use align::{align, Similarity};
 pub use cleanup::merge_seedless_regions;
-pub use crease_distance::crease_distance;
+pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use graph_cut::snap_borders;

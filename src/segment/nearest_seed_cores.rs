@@ -1,4 +1,4 @@
-use super::{crease_distance, FaceGraph};
+use super::{crease_distance, CreaseSteps, FaceGraph};
 use crate::mesh::trimesh::{norm, sub};
 
 /// A crease costs as much as this share of √(surface area) of detour (`lunette eval`: 0.01 →
@@ -30,12 +30,12 @@ pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32
 /// K vectors of #F: each label's crease distance from its seeds, scaled by the seeds' spread.
 fn label_distances(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<Vec<f64>> {
     let root_area = areas.iter().sum::<f64>().sqrt();
-    let detour = CREASE_PENALTY * root_area;
+    let steps = CreaseSteps::new(graph, CREASE_PENALTY * root_area);
     (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
             let scale = spread(&graph.centroids, &own).max(LEAST_SPREAD * root_area).powf(-SPREAD_EXPONENT);
-            crease_distance(graph, &own, detour).into_iter().map(|d| d * scale).collect()
+            crease_distance(&steps, &own).into_iter().map(|d| d * scale).collect()
         })
         .collect()
 }
