@@ -52,6 +52,10 @@ fn eval_scores_every_human_segmentation_of_a_model() {
         row.split('|').nth(2).unwrap().trim().parse().unwrap()
     };
     assert!(score("default") > score("random-walk"), "{}", io.out);
+    // The human reference: model 45's 13 segmentations agree with their closest other at 0.929
+    // on average (scipy's linear_sum_assignment gives the same).
+    let human = io.out.split("agrees at ").nth(1).and_then(|t| t.split(' ').next()).unwrap();
+    assert!((human.parse::<f64>().unwrap() - 0.9291).abs() < 1e-3, "{}", io.out);
 }
 
 #[test]

@@ -5,7 +5,7 @@ use common::{load, psb_off, shared};
 use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
-use lunette::segment::{area_accuracy, crease_distance, face_graph, simulate_seeds, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{area_accuracy, crease_distance, face_graph, matched_agreement, simulate_seeds, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -132,4 +132,16 @@ fn crease_distances_are_shortest_paths() {
     }
     assert!(sources.iter().all(|&s| d[s] == 0.0));
     assert!(d.iter().filter(|x| x.is_finite()).count() > graph.neighbours.len() / 2);
+}
+
+#[test]
+fn matched_agreement_ignores_label_ids() {
+    let areas = [1.0, 1.0, 2.0, 4.0];
+    // The same partition under other ids agrees everywhere.
+    assert!((matched_agreement(&[0, 0, 1, 2], &[2, 2, 0, 1], &areas) - 1.0).abs() < 1e-9);
+    // One label split in two: the larger half is matched, the other half disagrees (1 of 8).
+    assert!((matched_agreement(&[0, 1, 2, 3], &[0, 0, 1, 2], &areas) - 7.0 / 8.0).abs() < 1e-9);
+    assert!((matched_agreement(&[0, 0, 1, 2], &[0, 1, 2, 3], &areas) - 7.0 / 8.0).abs() < 1e-9);
+    // One-to-one: two labels may not both take the same one (best is 4 + 2 of 8 here).
+    assert!((matched_agreement(&[0, 0, 0, 1], &[0, 0, 1, 1], &areas) - 6.0 / 8.0).abs() < 1e-9);
 }

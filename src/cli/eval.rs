@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::segment::{area_accuracy, simulate_seeds, Method, Segmenter};
+use crate::segment::{area_accuracy, matched_agreement, simulate_seeds, Method, Segmenter};
 use crate::spectral::EigsOptions;
 
 pub struct EvalArgs<'a> {
@@ -23,22 +23,26 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
     ids.sort();
     let cells = args.methods.len() * args.budgets.len();
     let mut sums = vec![0.0; cells];
-    let mut count = 0usize;
+    let (mut count, mut human) = (0usize, Vec::new());
     for id in &ids {
         let mesh = load_mesh_file(&format!("{}/off/{id}.off", args.dir), io)?;
         let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
         let seg_dir = format!("{}/seg/{id}", args.dir);
         let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
         segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));
-        for seg in segs {
-            let truth = read_labels(&segmenter, &format!("{seg_dir}/{seg}"), io)?;
+        let truths = segs.iter().map(|seg| read_labels(&segmenter, &format!("{seg_dir}/{seg}"), io)).collect::<Result<Vec<_>, _>>()?;
+        for (k, (seg, truth)) in segs.iter().zip(&truths).enumerate() {
             let classes = truth.iter().copied().max().unwrap_or(0) as usize + 1;
             let mut line = serde_json::json!({"model": id, "segmentation": seg, "segments": classes});
+            if let Some(other) = nearest_other_human(&truths, k, &segmenter.areas) {
+                line["human"] = serde_json::json!(other);
+                human.push(other);
+            }
             for (b, &(per, border)) in args.budgets.iter().enumerate() {
-                let seeds = simulate_seeds(&segmenter.mesh.welded.mesh, &segmenter.graph, &truth, per, border);
+                let seeds = simulate_seeds(&segmenter.mesh.welded.mesh, &segmenter.graph, truth, per, border);
                 for (m, &method) in args.methods.iter().enumerate() {
                     let labels = segmenter.segment(&seeds, classes, method).map_err(|e| format!("{seg}: {e}"))?;
-                    let accuracy = area_accuracy(&labels, &truth, &segmenter.areas);
+                    let accuracy = area_accuracy(&labels, truth, &segmenter.areas);
                     sums[m * args.budgets.len() + b] += accuracy;
                     line[format!("{}@{per}", method.name())] = serde_json::json!(accuracy);
                 }
@@ -48,7 +52,30 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
         }
     }
     io.stdout(&table(args, &sums, count));
+    io.stdout(&human_line(&mut human));
     Ok(())
+}
+
+/// How well the closest of the model's other human segmentations agrees with segmentation `k`
+/// of `truths` (labels matched one-to-one); None for a model segmented once.
+fn nearest_other_human(truths: &[Vec<u32>], k: usize, areas: &[f64]) -> Option<f64> {
+    let others = truths.iter().enumerate().filter(|&(j, _)| j != k);
+    others.map(|(_, other)| matched_agreement(&truths[k], other, areas)).max_by(f64::total_cmp)
+}
+
+/// The reference the table is read against: people's segmentations of one model differ.
+fn human_line(human: &mut [f64]) -> String {
+    if human.is_empty() {
+        return String::new();
+    }
+    human.sort_by(f64::total_cmp);
+    let mean = human.iter().sum::<f64>() / human.len() as f64;
+    format!(
+        "\nAgainst the closest other human segmentation of the same model (labels matched one-to-one), \
+         a human segmentation agrees at {mean:.4} on average (median {:.4}, {} segmentations).\n",
+        human[human.len() / 2],
+        human.len()
+    )
 }
 
 fn table(args: &EvalArgs, sums: &[f64], count: usize) -> String {
