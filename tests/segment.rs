@@ -38,8 +38,9 @@ fn human_segmentations_are_recovered_from_seeds() {
         let default = score(&s, &truth, 10, 3, Method::Default);
         let walk = score(&s, &truth, 10, 3, Method::RandomWalk);
         let report = score(&s, &truth, 10, 3, Method::Report);
-        assert!(default >= 0.98, "{id}: default {default}");
-        assert!(default >= walk - 0.005, "{id}: default {default} below random walk {walk}");
+        // Measured 0.9959, 0.9978, 0.9982 (random walk 0.9876, 0.9880, 0.9811).
+        assert!(default >= 0.99, "{id}: default {default}");
+        assert!(default > walk, "{id}: default {default} below random walk {walk}");
         assert!(report > 0.85, "{id}: report {report}");
     }
 }
@@ -50,13 +51,12 @@ fn generated_frame_labels_are_recovered() {
     let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
     assert_eq!(mesh.welded.mesh.face_count(), frame.mesh.face_count());
     let s = segmenter(mesh);
-    // The generator's borders sit on smooth blends, not creases: the crease walk recovers them,
-    // the default (which moves borders onto creases, as people draw them) comes close (0.989).
+    // The generator's borders sit on smooth blends, not creases (measured: default 0.9951,
+    // crease walk 0.9940).
     let walk = score(&s, &frame.labels, 10, 3, Method::CreaseWalk);
     assert!(walk >= 0.99, "generator truth recovered at {walk} by the crease walk");
     let default = score(&s, &frame.labels, 10, 3, Method::Default);
-
-    assert!(default >= 0.985, "generator truth recovered at {default} by the default");
+    assert!(default >= 0.99, "generator truth recovered at {default} by the default");
 }
 
 #[test]

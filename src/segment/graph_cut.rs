@@ -5,14 +5,17 @@ use nalgebra::DMatrix;
 /// A face that keeps its label in the cut.
 const FIXED: u32 = u32::MAX;
 
-/// Borders moved onto short creases: α-expansion (Boykov et al. 2001) of
-/// E = Σ_f a_f·(−ln p_f(l_f)) + λ Σ_{f~g, l_f≠l_g} length_fg·w_fg, with areas a and lengths
-/// relative to the surface (a / A, length / √A). `areas`: #F; `p`: #F×K label probabilities;
-/// `labels`: #F, the start, changed in place; `fixed` (face, label) faces keep their label.
-/// Every other face may move: a band around the walk's borders (0.05·√A) was the price of
-/// Dinic's max flow and cost a point at 3 seeds (`lunette eval`: 0.9790 / 0.9427 against
-/// 0.9791 / 0.9523 unbanded); the whole 56k-face frame now cuts in 0.14 s natively.
-pub fn snap_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
+/// Borders made short: α-expansion (Boykov et al. 2001) of
+/// E = Σ_f a_f·(−ln p_f(l_f)) + λ Σ_{f~g, l_f≠l_g} length_fg, with areas a and lengths relative
+/// to the surface (a / A, length / √A). `areas`: #F; `p`: #F×K label probabilities; `labels`:
+/// #F, the start, changed in place; `fixed` (face, label) faces keep their label.
+/// The length is plain, not weighted by the crease across it: the walk that gives p already
+/// stops at creases, and weighting again drew borders along any crease however long (`lunette
+/// eval`, border cost length·(w + ε)·λ: ε = 0, λ 0.3 → 0.9800 / 0.9566; ε 0.8 → 0.9874 /
+/// 0.9622; λ 0.05, ε 4 → 0.9891 / 0.9648; plain length, λε 0.25 → 0.9896 / 0.9656).
+/// Every face outside `fixed` may move: a band around the walk's borders (0.05·√A) cost a point
+/// at 3 seeds (0.9790 / 0.9427 against 0.9791 / 0.9523 unbanded, with the weighted length).
+pub fn shorten_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
     let total: f64 = areas.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let unary = |f: usize, l: u32| areas[f] / total * -p[(f, l as usize)].clamp(1e-6, 1.0).ln();
     let node = free_nodes(labels.len(), fixed);
@@ -24,7 +27,7 @@ pub fn snap_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &
     let pairs: Vec<(usize, usize, f64)> = graph
         .edges
         .iter()
-        .map(|e| (e.faces[0] as usize, e.faces[1] as usize, scale * e.length * e.weight))
+        .map(|e| (e.faces[0] as usize, e.faces[1] as usize, scale * e.length))
         .filter(|&(f, g, _)| node[f] != FIXED || node[g] != FIXED)
         .collect();
     for _sweep in 0..2 {

@@ -5,7 +5,8 @@ use super::SegmentError;
 pub enum Method {
     /// Seeds grown over the faces clearly nearest them (crease-aware distance, scaled by how far
     /// apart each label's seeds are), a random walk from those on the crease-aware face graph
-    /// (only concave bends separate), borders snapped onto short creases by a graph cut,
+    /// (only concave bends separate), borders made short by a graph cut (the walk has already
+    /// stopped them at creases),
     /// seedless islands merged away. The best on human segmentations (see README).
     Default,
     /// The previous default: the crease-aware walk from the seeds, walked again from each

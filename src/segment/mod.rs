@@ -26,7 +26,7 @@ pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
-pub use graph_cut::snap_borders;
+pub use graph_cut::shorten_borders;
 pub use matched_agreement::matched_agreement;
 pub use method::Method;
 pub use model::{model_features, TrainedModel};

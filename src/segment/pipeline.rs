@@ -1,4 +1,4 @@
-use super::{face_graph, merge_seedless_regions, nearest_seed_cores, random_walk, snap_borders, FaceGraph, Method, SegmentError};
+use super::{face_graph, merge_seedless_regions, nearest_seed_cores, random_walk, shorten_borders, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
@@ -9,10 +9,10 @@ use std::cell::OnceCell;
 
 /// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
-/// λ of the graph cut (`lunette eval`, with the rest of the default: 0 → 0.9739 / 0.9312,
-/// 0.3 → 0.9791 / 0.9523, 0.6 → 0.9790 / 0.9515 before seed spread and the unbanded cut;
-/// with them 0.3 → 0.9800 / 0.9566, 0.6 → 0.9796 / 0.9565).
-const BORDER_COST: f64 = 0.3;
+/// λ of the graph cut, the price of border length (`lunette eval`, plain length: 0.1 → 0.9884 /
+/// 0.9634, 0.15 → 0.9892 / 0.9645, 0.2 → 0.9893 / 0.9650, 0.25 → 0.9896 / 0.9656, 0.3 → 0.9898
+/// / 0.9616).
+const BORDER_COST: f64 = 0.25;
 
 /// The report's MLP as trained on one mesh's seeds: inputs left in their [0, 1] and weights
 /// held small (`lunette eval`, report method: standardised, decay 1e-4 → 0.7974 / 0.5115;
@@ -62,7 +62,7 @@ impl Segmenter {
                 let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, LAI_CONVEX_FACTOR));
                 argmax(&random_walk(graph, seeds, classes)?)
             }
-            Method::Default => self.walk_and_snap(seeds, classes)?,
+            Method::Default => self.walk_and_shorten(seeds, classes)?,
             Method::CreaseWalk => {
                 // A walk favours labels with many seeds nearby. Walking again from the most
                 // confident tenth of each label's faces evens that out.
@@ -74,12 +74,12 @@ impl Segmenter {
     }
 
     /// The default method: a crease-aware walk from the seeds grown over the faces clearly
-    /// nearest them, borders snapped onto short creases by a graph cut, seedless islands merged.
-    fn walk_and_snap(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+    /// nearest them, borders made short by a graph cut, seedless islands merged.
+    fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let cores = nearest_seed_cores(&self.graph, &self.areas, seeds, classes);
         let p = random_walk(&self.graph, &cores, classes)?;
         let mut labels = argmax(&p);
-        snap_borders(&self.graph, &self.areas, &p, &cores, BORDER_COST, &mut labels);
+        shorten_borders(&self.graph, &self.areas, &p, &cores, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, &cores);
         Ok(labels)
     }
