@@ -38,7 +38,7 @@ fn human_segmentations_are_recovered_from_seeds() {
         let default = score(&s, &truth, 10, 3, Method::Default);
         let walk = score(&s, &truth, 10, 3, Method::RandomWalk);
         let report = score(&s, &truth, 10, 3, Method::Report);
-        // Measured 0.9959, 0.9978, 0.9982 (random walk 0.9876, 0.9880, 0.9811).
+        // Measured 0.9981, 0.9992, 0.9984 (random walk 0.9876, 0.9880, 0.9811).
         assert!(default >= 0.99, "{id}: default {default}");
         assert!(default > walk, "{id}: default {default} below random walk {walk}");
         assert!(report > 0.85, "{id}: report {report}");
@@ -51,7 +51,7 @@ fn generated_frame_labels_are_recovered() {
     let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
     assert_eq!(mesh.welded.mesh.face_count(), frame.mesh.face_count());
     let s = segmenter(mesh);
-    // The generator's borders sit on smooth blends, not creases (measured: default 0.9951,
+    // The generator's borders sit on smooth blends, not creases (measured: default 0.9958,
     // crease walk 0.9940).
     let walk = score(&s, &frame.labels, 10, 3, Method::CreaseWalk);
     assert!(walk >= 0.99, "generator truth recovered at {walk} by the crease walk");

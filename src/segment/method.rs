@@ -6,8 +6,8 @@ pub enum Method {
     /// Seeds grown over the faces clearly nearest them (crease-aware distance, scaled by how far
     /// apart each label's seeds are), a random walk from those on the crease-aware face graph
     /// (only concave bends separate), borders made short by a graph cut (the walk has already
-    /// stopped them at creases),
-    /// seedless islands merged away. The best on human segmentations (see README).
+    /// stopped them at creases), seedless islands merged away; then walk and cut again across
+    /// a thin band around those borders. The best on human segmentations (see README).
     Default,
     /// The previous default: the crease-aware walk from the seeds, walked again from each
     /// label's most confident tenth. Borders that follow no crease (the generator's) come out

@@ -3,6 +3,7 @@
 
 mod accuracy;
 mod align;
+mod border_band;
 mod cleanup;
 mod crease_distance;
 mod error;
@@ -22,6 +23,7 @@ mod transfer;
 
 pub use accuracy::area_accuracy;
 pub use align::{align, Similarity};
+pub use border_band::outside_border_band;
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;

@@ -1,4 +1,4 @@
-use super::{face_graph, merge_seedless_regions, nearest_seed_cores, random_walk, shorten_borders, FaceGraph, Method, SegmentError};
+use super::{face_graph, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
@@ -13,6 +13,11 @@ const CORE_FRACTION: f64 = 0.1;
 /// 0.9634, 0.15 → 0.9892 / 0.9645, 0.2 → 0.9893 / 0.9650, 0.25 → 0.9896 / 0.9656, 0.3 → 0.9898
 /// / 0.9616).
 const BORDER_COST: f64 = 0.25;
+/// Half-width of the band around the first borders that is walked and cut again, as a share of
+/// √(surface area) (`lunette eval`, 10 / 3 seeds: none → 0.9896 / 0.9656; 0.01 → 0.9905 /
+/// 0.9663; 0.02 → 0.9910 / 0.9671; 0.03 → 0.9911 / 0.9671; 0.04 → 0.9910 / 0.9672; 0.07 →
+/// 0.9913 / 0.9658).
+const SECOND_BAND: f64 = 0.03;
 
 /// The report's MLP as trained on one mesh's seeds: inputs left in their [0, 1] and weights
 /// held small (`lunette eval`, report method: standardised, decay 1e-4 → 0.7974 / 0.5115;
@@ -74,13 +79,25 @@ impl Segmenter {
     }
 
     /// The default method: a crease-aware walk from the seeds grown over the faces clearly
-    /// nearest them, borders made short by a graph cut, seedless islands merged.
+    /// nearest them, borders made short by a graph cut, seedless islands merged; then the same
+    /// again across a thin band around those borders from every face outside it.
     fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let cores = nearest_seed_cores(&self.graph, &self.areas, seeds, classes);
-        let p = random_walk(&self.graph, &cores, classes)?;
+        let first = self.walk_and_cut(&cores, classes)?;
+        // The first walk starts from small cores and leans towards the larger ones; from
+        // everything the first labels settled, the walk across a border band is even-handed.
+        let mut settled = outside_border_band(&self.graph, &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
+        settled.extend_from_slice(seeds);
+        self.walk_and_cut(&settled, classes)
+    }
+
+    /// Labels (#F): a crease-aware walk from `fixed` (face, label), borders made short by the
+    /// graph cut (`fixed` faces keep their label), seedless islands merged.
+    fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        let p = random_walk(&self.graph, fixed, classes)?;
         let mut labels = argmax(&p);
-        shorten_borders(&self.graph, &self.areas, &p, &cores, BORDER_COST, &mut labels);
-        merge_seedless_regions(&self.graph, &mut labels, &cores);
+        shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
+        merge_seedless_regions(&self.graph, &mut labels, fixed);
         Ok(labels)
     }
 
