@@ -6,10 +6,11 @@ use crate::mesh::trimesh::{norm, sub};
 /// the default method).
 const CREASE_PENALTY: f64 = 0.003;
 /// A face joins a label's core when that label's seeds are this much nearer than any other's
-/// (`lunette eval`, measured with the spread taken from the seeds' mean and the cut banded at
-/// 0.05: 0.1 → 0.9803 / 0.9513, 0.2 → 0.9802 / 0.9529, 0.25 → 0.9793 / 0.9520, 0.33 → 0.9787 /
-/// 0.9490).
-const NEARER: f64 = 0.2;
+/// (`lunette eval`, 10 / 3 seeds, with the rest of the default: 0.2 → 0.9911 / 0.9671, 0.25 →
+/// 0.9912 / 0.9688, 0.3 → 0.9913 / 0.9702, 0.33 → 0.9914 / 0.9722, 0.35 → 0.9914 / 0.9725,
+/// 0.37 → 0.9911 / 0.9715, 0.4 → 0.9915 / 0.9695, 0.5 → 0.9919 / 0.9613; 0.2 was best while
+/// the cut weighted borders by their creases).
+const NEARER: f64 = 0.33;
 /// Distances to a label's seeds are divided by √(their spread): a user spreads seeds over a
 /// large part and bunches them on a small one, so a far face is likelier the large part's
 /// (`lunette eval` with the rest of the default: 0 → 0.9796 / 0.9484, 0.3 → 0.9799 / 0.9560,
