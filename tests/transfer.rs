@@ -4,7 +4,7 @@ mod common;
 use common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::segment::{area_accuracy, transfer_seeds, Method, Segmenter, TransferRule};
+use lunette::segment::{area_accuracy, transfer_seeds, Segmenter, TransferRule};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -41,7 +41,7 @@ fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, tr
     let (source, destination) = (prepare(template), prepare(target));
     let (seeds, _) = transfer_seeds(&source, labels, &destination, rule);
     let classes = *labels.iter().max().unwrap() as usize + 1;
-    let got = destination.segment(&seeds, classes, Method::Default).unwrap();
+    let got = destination.segment_carried(&seeds, classes).unwrap();
     let accuracy = area_accuracy(&got, truth, &destination.areas);
     eprintln!("{rule:?}: {} seeds carried, accuracy {accuracy:.4}", seeds.len());
     accuracy

@@ -46,7 +46,7 @@ pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
     let target = prepare(args.target, io)?;
     let prepared_target = start.elapsed().as_secs_f64();
     let (seeds, residual) = transfer_seeds(&source, &labels, &target, rule);
-    let result = target.segment(&seeds, classes, Method::Default).map_err(|e| e.to_string())?;
+    let result = target.segment_carried(&seeds, classes).map_err(|e| e.to_string())?;
     write_labels(&target, &result, args.out, io)?;
     if args.timings {
         let json = serde_json::json!({

@@ -53,6 +53,22 @@ impl Segmenter {
         self.abs_features.get_or_init(|| abs_eigenfunctions(&self.mesh.welded.mesh, &self.eigen))
     }
 
+    /// Labels (#F welded faces) from seeds carried over from a template (`transfer_seeds`):
+    /// the default method, but the seeds are not grown into cores first. A carried seed may have
+    /// landed across a border, and growing it spreads the mistake (PSB, each model's first human
+    /// segmentation carried onto the 9 others, 90 pairs, area accuracy against the best-matching
+    /// human segmentation: grown 3× nearer 0.8726, 5× 0.8841, 10× 0.8933, 20× 0.8977, not grown
+    /// 0.9019; session 3's default 0.8733).
+    pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        if seeds.is_empty() {
+            return Err(SegmentError::NoSeeds);
+        }
+        if classes == 1 {
+            return Ok(vec![0; self.areas.len()]);
+        }
+        self.shorten_from_cores(seeds, seeds, classes)
+    }
+
     /// Labels (#F welded faces) from `seeds` (welded face, label) over `classes` labels.
     pub fn segment(&self, seeds: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
         if seeds.is_empty() {
@@ -83,7 +99,12 @@ impl Segmenter {
     /// again across a thin band around those borders from every face outside it.
     fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let cores = nearest_seed_cores(&self.graph, &self.areas, seeds, classes);
-        let first = self.walk_and_cut(&cores, classes)?;
+        self.shorten_from_cores(&cores, seeds, classes)
+    }
+
+    /// The default method from `cores` on: walk and cut, then again across the border band.
+    fn shorten_from_cores(&self, cores: &[(usize, u32)], seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        let first = self.walk_and_cut(cores, classes)?;
         // The first walk starts from small cores and leans towards the larger ones; from
         // everything the first labels settled, the walk across a border band is even-handed.
         let mut settled = outside_border_band(&self.graph, &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());

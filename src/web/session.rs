@@ -56,7 +56,7 @@ impl SegmentSession {
             return Err(JsError::new("the template's labels do not fit the template mesh"));
         }
         let (seeds, _) = transfer_seeds(&template.segmenter, &labels, &self.segmenter, TransferRule::Nearest);
-        let result = self.segmenter.segment(&seeds, classes, Method::Default).map_err(|e| JsError::new(&e.to_string()))?;
+        let result = self.segmenter.segment_carried(&seeds, classes).map_err(|e| JsError::new(&e.to_string()))?;
         let out = js_sys::Object::new();
         let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
         let _ = set("labels", js_sys::Uint32Array::from(result.as_slice()).into());
