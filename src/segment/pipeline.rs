@@ -60,23 +60,26 @@ impl Segmenter {
     /// human segmentation: grown 3× nearer 0.8726, 5× 0.8841, 10× 0.8933, 20× 0.8977, not grown
     /// 0.9019; session 3's default 0.8733).
     pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        if seeds.is_empty() {
-            return Err(SegmentError::NoSeeds);
-        }
-        if classes == 1 {
-            return Ok(vec![0; self.areas.len()]);
-        }
-        self.shorten_from_cores(seeds, seeds, classes)
+        self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
     }
 
     /// Labels (#F welded faces) from `seeds` (welded face, label) over `classes` labels.
     pub fn segment(&self, seeds: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
+        self.unless_trivial(seeds, classes, || self.segment_by(seeds, classes, method))
+    }
+
+    /// No seeds is an error and one label needs no method; anything else goes to `segment`.
+    fn unless_trivial(&self, seeds: &[(usize, u32)], classes: usize, segment: impl FnOnce() -> Result<Vec<u32>, SegmentError>) -> Result<Vec<u32>, SegmentError> {
         if seeds.is_empty() {
             return Err(SegmentError::NoSeeds);
         }
         if classes == 1 {
             return Ok(vec![0; self.areas.len()]);
         }
+        segment()
+    }
+
+    fn segment_by(&self, seeds: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
         let labels = match method {
             Method::Report => argmax(&self.classify(self.abs_features(), seeds, classes)),
             Method::RandomWalk => {
