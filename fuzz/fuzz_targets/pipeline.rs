@@ -1,4 +1,5 @@
-//! The whole pipeline on tiny meshes: parse as OFF, spectrum, features, every method.
+//! The whole pipeline on tiny meshes: parse as OFF, spectrum, features, every method and the
+//! segmentation of carried seeds.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use lunette::mesh::{load_mesh, NoFiles, ReadOptions};
@@ -10,10 +11,9 @@ fuzz_target!(|data: &[u8]| {
     let faces = mesh.welded.mesh.face_count();
     let Ok(s) = Segmenter::new(mesh, &EigsOptions { k: 8, ..Default::default() }, &mut |_| true) else { return };
     let seeds = [(0, 0), (faces - 1, 1)];
-    for method in Method::ALL {
-        if let Ok(labels) = s.segment(&seeds, 2, method) {
-            assert_eq!(labels.len(), faces);
-            assert!(labels.iter().all(|&l| l < 2));
-        }
+    let results = Method::ALL.iter().map(|&method| s.segment(&seeds, 2, method)).chain([s.segment_carried(&seeds, 2)]);
+    for labels in results.flatten() {
+        assert_eq!(labels.len(), faces);
+        assert!(labels.iter().all(|&l| l < 2));
     }
 });
