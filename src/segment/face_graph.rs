@@ -18,7 +18,6 @@ pub struct FaceGraph {
 #[derive(Debug, Clone, Copy)]
 pub struct FaceEdge {
     pub faces: [u32; 2],
-    pub weight: f64,
     /// The length of the mesh edge they share.
     pub length: f64,
 }
@@ -61,7 +60,7 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
         let weight = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
         neighbours[f as usize].push((g, weight));
         neighbours[g as usize].push((f, weight));
-        edges.push(FaceEdge { faces: [f, g], weight, length });
+        edges.push(FaceEdge { faces: [f, g], length });
     }
     FaceGraph { neighbours, edges, centroids }
 }
