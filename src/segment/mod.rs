@@ -33,7 +33,7 @@ pub use matched_agreement::matched_agreement;
 pub use method::Method;
 pub use model::{model_features, TrainedModel};
 pub use nearest::PointIndex;
-pub use nearest_seed_cores::nearest_seed_cores;
+pub use nearest_seed_cores::{core_steps, nearest_seed_cores};
 pub use pipeline::Segmenter;
 pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds, MAX_LABELS};

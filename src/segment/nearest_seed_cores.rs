@@ -23,20 +23,25 @@ const LEAST_SPREAD: f64 = 0.02;
 /// The seeds (face, label) plus every face whose nearest label by crease distance (scaled by
 /// the spread of the label's seeds) is at least 1/`NEARER` times nearer than the next: seeds
 /// with the extent of the part they sit on, so that a large part seeded sparsely is not
-/// out-walked by a small part seeded densely. `areas`: #F.
-pub fn nearest_seed_cores(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
-    cores_from_distances(&label_distances(graph, areas, seeds, classes), seeds)
+/// out-walked by a small part seeded densely. `steps`: from `core_steps`; `areas`: #F.
+pub fn nearest_seed_cores(graph: &FaceGraph, steps: &CreaseSteps, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<(usize, u32)> {
+    cores_from_distances(&label_distances(graph, steps, areas, seeds, classes), seeds)
+}
+
+/// The steps the cores' crease distances take on `graph` (`areas`: #F): a mesh's own, so
+/// built once per mesh.
+pub fn core_steps(graph: &FaceGraph, areas: &[f64]) -> CreaseSteps {
+    CreaseSteps::new(graph, CREASE_PENALTY * areas.iter().sum::<f64>().sqrt())
 }
 
 /// K vectors of #F: each label's crease distance from its seeds, scaled by the seeds' spread.
-fn label_distances(graph: &FaceGraph, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<Vec<f64>> {
+fn label_distances(graph: &FaceGraph, steps: &CreaseSteps, areas: &[f64], seeds: &[(usize, u32)], classes: usize) -> Vec<Vec<f64>> {
     let root_area = areas.iter().sum::<f64>().sqrt();
-    let steps = CreaseSteps::new(graph, CREASE_PENALTY * root_area);
     (0..classes as u32)
         .map(|label| {
             let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label).map(|s| s.0).collect();
             let scale = spread(&graph.centroids, &own).max(LEAST_SPREAD * root_area).powf(-SPREAD_EXPONENT);
-            crease_distance(&steps, &own).into_iter().map(|d| d * scale).collect()
+            crease_distance(steps, &own).into_iter().map(|d| d * scale).collect()
         })
         .collect()
 }

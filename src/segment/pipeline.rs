@@ -1,4 +1,5 @@
-use super::{face_graph, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders, FaceGraph, Method, SegmentError};
+use super::{core_steps, face_graph, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
@@ -37,6 +38,9 @@ pub struct Segmenter {
     pub areas: Vec<f64>,
     lai_graph: OnceCell<FaceGraph>,
     abs_features: OnceCell<DMatrix<f64>>,
+    /// `graph` as Dijkstra steps: with the cores' crease detour, and plain surface lengths.
+    core_steps: OnceCell<CreaseSteps>,
+    surface_steps: OnceCell<CreaseSteps>,
 }
 
 impl Segmenter {
@@ -45,7 +49,7 @@ impl Segmenter {
         let (eigen, _) = spectrum(&mesh, options, progress)?;
         let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
-        Ok(Segmenter { mesh, eigen, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new() })
+        Ok(Segmenter { mesh, eigen, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new() })
     }
 
     /// The report's features, #F×k.
@@ -101,7 +105,8 @@ impl Segmenter {
     /// nearest them, borders made short by a graph cut, seedless islands merged; then the same
     /// again across a thin band around those borders from every face outside it.
     fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let cores = nearest_seed_cores(&self.graph, &self.areas, seeds, classes);
+        let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
+        let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
         self.shorten_from_cores(&cores, seeds, classes)
     }
 
@@ -110,7 +115,8 @@ impl Segmenter {
         let first = self.walk_and_cut(cores, classes)?;
         // The first walk starts from small cores and leans towards the larger ones; from
         // everything the first labels settled, the walk across a border band is even-handed.
-        let mut settled = outside_border_band(&self.graph, &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
+        let surface = self.surface_steps.get_or_init(|| CreaseSteps::new(&self.graph, 0.0));
+        let mut settled = outside_border_band(&self.graph, surface, &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
         settled.extend_from_slice(seeds);
         self.walk_and_cut(&settled, classes)
     }
