@@ -7,6 +7,7 @@ pub mod features;
 pub mod learn;
 pub mod mesh;
 pub mod cli;
+pub mod correspond;
 pub mod generate;
 #[cfg(target_arch = "wasm32")]
 pub mod render;

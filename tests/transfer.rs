@@ -1,10 +1,12 @@
-//! Seeds carried from a labelled template to a posed, re-meshed, reordered target.
+//! Labels carried from labelled templates: onto a posed, re-meshed, reordered copy, onto
+//! generated frames of other proportions, and between different PSB frames against semantic
+//! truth with labels kept as they come (front must stay front).
 
 mod common;
 use common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::segment::{area_accuracy, transfer_seeds, Segmenter, TransferRule};
+use lunette::segment::{area_accuracy, transfer_labels, Segmenter, Template, TransferRule};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -39,12 +41,41 @@ fn pose(mesh: &TriMesh, a: [f64; 3], scale: f64, finer: bool) -> (TriMesh, Vec<u
 
 fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, truth: &[u32], rule: TransferRule) -> f64 {
     let (source, destination) = (prepare(template), prepare(target));
-    let (seeds, _) = transfer_seeds(&source, labels, &destination, rule);
     let classes = *labels.iter().max().unwrap() as usize + 1;
-    let got = destination.segment_carried(&seeds, classes).unwrap();
-    let accuracy = area_accuracy(&got, truth, &destination.areas);
-    eprintln!("{rule:?}: {} seeds carried, accuracy {accuracy:.4}", seeds.len());
+    let got = transfer_labels(&[Template { segmenter: &source, labels }], classes, &destination, rule).unwrap();
+    let accuracy = area_accuracy(&got.labels, truth, &destination.areas);
+    eprintln!("{rule:?}: {} seeds, accuracy {accuracy:.4}", got.seeds.len());
     accuracy
+}
+
+/// A PSB model prepared, with its front/temple truth per welded face.
+fn psb_semantic(id: u32, lab: &[u8]) -> (Segmenter, Vec<u32>) {
+    let s = Segmenter::new(common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
+    let per_input: Vec<u32> = String::from_utf8_lossy(lab).split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
+    (s, truth)
+}
+
+#[test]
+fn front_and_temples_keep_their_meaning_on_other_frames() {
+    let (a, la) = psb_semantic(41, shared!("psb-glasses/semantic/41.lab"));
+    let (b, lb) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    let (c, truth) = psb_semantic(48, shared!("psb-glasses/semantic/48.lab"));
+    let one = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Fmap).unwrap();
+    let both = [Template { segmenter: &a, labels: &la }, Template { segmenter: &b, labels: &lb }];
+    let fused = transfer_labels(&both, 2, &c, TransferRule::Fmap).unwrap();
+    let (one_acc, fused_acc) = (area_accuracy(&one.labels, &truth, &c.areas), area_accuracy(&fused.labels, &truth, &c.areas));
+    eprintln!("41 → 48: {one_acc:.4}; 41 + 42 → 48: {fused_acc:.4}");
+    assert!(one_acc >= 0.95, "41 → 48: {one_acc}");
+    assert!(fused_acc >= 0.95, "41 + 42 → 48: {fused_acc}");
+    // Low confidence means likely wrong: the faces below 0.5 hold more of the errors than
+    // their share of the surface would.
+    let total: f64 = c.areas.iter().sum();
+    let wrong: Vec<usize> = (0..truth.len()).filter(|&f| one.labels[f] != truth[f]).collect();
+    let low_wrong: f64 = wrong.iter().filter(|&&f| one.confidence[f] < 0.5).map(|&f| c.areas[f]).sum::<f64>() / wrong.iter().map(|&f| c.areas[f]).sum::<f64>();
+    let low_share: f64 = (0..truth.len()).filter(|&f| one.confidence[f] < 0.5).map(|f| c.areas[f]).sum::<f64>() / total;
+    assert!(low_wrong > 3.0 * low_share, "errors below 0.5: {low_wrong:.3}, surface below 0.5: {low_share:.3}");
+    assert!(one.confidence.iter().all(|c| (0.0..=1.0).contains(c)));
 }
 
 #[test]
@@ -53,9 +84,9 @@ fn psb_segmentation_transfers_onto_a_posed_remeshed_copy() {
     let labels: Vec<u32> = String::from_utf8_lossy(shared!("psb-glasses/seg/41/41_0.seg")).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let (target, parent) = pose(&template, [0.7, -1.9, 2.4], 3.7, true);
     let truth: Vec<u32> = parent.iter().map(|&p| labels[p]).collect();
-    for rule in [TransferRule::Nearest, TransferRule::Eigen] {
+    for (rule, floor) in [(TransferRule::Fmap, 0.99), (TransferRule::Nearest, 0.97), (TransferRule::Eigen, 0.97)] {
         let accuracy = transferred_accuracy(&template, &labels, &target, &truth, rule);
-        assert!(accuracy >= 0.97, "{rule:?}: {accuracy}");
+        assert!(accuracy >= floor, "{rule:?}: {accuracy}");
     }
 }
 
@@ -65,6 +96,8 @@ fn generated_frames_of_other_proportions_transfer() {
     let other = generate_frame(&FrameParams { resolution: 100, lens_width: 0.25, lens_height: 0.13, bridge_width: 0.09, ..Default::default() });
     let (target, parent) = pose(&other.mesh, [-2.2, 0.4, 1.1], 0.4, false);
     let truth: Vec<u32> = parent.iter().map(|&p| other.labels[p]).collect();
-    let accuracy = transferred_accuracy(&template.mesh, &template.labels, &target, &truth, TransferRule::Nearest);
-    assert!(accuracy >= 0.97, "{accuracy}");
+    for rule in [TransferRule::Fmap, TransferRule::Nearest] {
+        let accuracy = transferred_accuracy(&template.mesh, &template.labels, &target, &truth, rule);
+        assert!(accuracy >= 0.97, "{rule:?}: {accuracy}");
+    }
 }

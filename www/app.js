@@ -151,6 +151,17 @@ function setProgress(stage, fraction) {
   bar.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
 }
 
+/** Share of the surface (percent, rounded) whose transferred label has confidence below 0.5. */
+function uncertainPercent(confidence) {
+  if (!state.areas || !confidence) return 0;
+  let low = 0, total = 0;
+  for (let f = 0; f < confidence.length; f++) {
+    total += state.areas[f];
+    if (confidence[f] < 0.5) low += state.areas[f];
+  }
+  return total > 0 ? Math.round((100 * low) / total) : 0;
+}
+
 function startWorker() {
   state.worker?.terminate();
   state.workerReady = false;
@@ -166,7 +177,8 @@ function startWorker() {
       state.labels = data.names;
       state.seeds = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
-      renderPalette(); renderResult(); paint(); persist(); say('Transferred from the template.');
+      renderPalette(); renderResult(); paint(); persist();
+      say(`Transferred from the template: ${uncertainPercent(data.confidence)} % of the surface is uncertain (confidence below 0.5) — check it and add seeds where it is wrong.`);
     } else if (data.type === 'error') {
       setProgress(null); $('#cancel').hidden = true;
       warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);

@@ -33,7 +33,7 @@ self.onmessage = async ({ data }) => {
       progress('transfer', 0.5);
       const out = session.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
       template.free();
-      postMessage({ type: 'transferred', labels: out.labels, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
+      postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
     } else if (data.type === 'exhaust-memory') {
       exhaust_memory();
     } else if (data.type === 'segment') {

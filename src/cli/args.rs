@@ -58,22 +58,29 @@ pub enum Command {
         #[arg(long)]
         labels_out: Option<String>,
     },
-    /// Label TARGET from a labelled (or seeded) SOURCE: align, carry seeds over, segment.
+    /// Label TARGET from labelled (or seeded) templates: each --source followed by its
+    /// --source-labels or --source-seeds; several templates are fused per face.
     Transfer {
-        #[arg(long)]
-        source: String,
-        /// The source's labels, one per input face (.seg).
-        #[arg(long)]
-        source_labels: Option<String>,
-        /// Or the source's seeds (JSON), segmented first.
-        #[arg(long)]
-        source_seeds: Option<String>,
+        /// A template mesh (repeat for several templates).
+        #[arg(long = "source", required = true)]
+        sources: Vec<String>,
+        /// The preceding source's labels, one per input face (.seg).
+        #[arg(long = "source-labels")]
+        source_labels: Vec<String>,
+        /// Or the preceding source's seeds (JSON), segmented first.
+        #[arg(long = "source-seeds")]
+        source_seeds: Vec<String>,
         #[arg(long)]
         target: String,
         #[arg(long)]
         out: String,
-        /// nearest (face centroid) or eigen (best |φ1..3| match among the 150 nearest).
-        #[arg(long, default_value = "nearest")]
+        /// Write one confidence in [0, 1] per input face (low: likely wrong).
+        #[arg(long)]
+        confidence_out: Option<String>,
+        /// fmap (functional map between the spectra, the best measured), copy (nearest face
+        /// after rigid alignment), nearest or eigen (seeds carried after rigid alignment: known
+        /// to be worse on frames of other proportions; kept for comparison).
+        #[arg(long, default_value = "fmap")]
         rule: String,
         #[arg(long)]
         timings: bool,
@@ -111,6 +118,20 @@ pub enum Command {
         /// Only these model ids, comma-separated.
         #[arg(long, value_delimiter = ',')]
         models: Option<Vec<String>>,
+    },
+    /// Score transfer between the models of a PSB-layout folder against semantic truth
+    /// (DIR/off/ID.off, DIR/TRUTH/ID.lab): each model onto every other, and from all others.
+    EvalTransfer {
+        dir: String,
+        /// The truth folder: semantic (front/temple) or semantic3 (temple/rim/bridge).
+        #[arg(long, default_value = "semantic")]
+        truth: String,
+        /// Rules to score, comma-separated.
+        #[arg(long, default_value = "fmap,copy,nearest", value_delimiter = ',')]
+        rules: Vec<String>,
+        /// One JSON line per transfer on stderr.
+        #[arg(long)]
+        verbose: bool,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

@@ -3,6 +3,7 @@
 
 mod args;
 mod eval;
+mod eval_transfer;
 mod generate;
 mod segment;
 mod info;
@@ -38,15 +39,15 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
         Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
+        Command::EvalTransfer { dir, truth, rules, verbose } => eval_transfer_command(&dir, &truth, &rules, verbose, io),
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
-        Command::Transfer { source, source_labels, source_seeds, target, out, rule, timings } => {
-            let (source_labels, source_seeds) = (source_labels.as_deref(), source_seeds.as_deref());
-            let args = transfer::TransferArgs { source: &source, source_labels, source_seeds, target: &target, out: &out, rule: &rule, timings };
+        Command::Transfer { target, out, confidence_out, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
+            let args = transfer::TransferArgs { sources: &sources, target: &target, out: &out, confidence_out: confidence_out.as_deref(), rule: &rule, timings };
             transfer::run(&args, io)
-        }
+        }),
         Command::Train { meshes, labels, names, out } => transfer::train(&meshes, &labels, names.as_deref(), &out, io),
         Command::Apply { model, mesh, out } => transfer::apply(&model, &mesh, &out, io),
         Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
@@ -102,6 +103,11 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
         })
         .collect::<Result<_, String>>()?;
     eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
+}
+
+fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, io: &mut dyn Io) -> Result<(), String> {
+    let rules: Vec<crate::segment::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
+    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose }, io)
 }
 
 /// Labels per welded face from a `.seg` file (one label per input face).

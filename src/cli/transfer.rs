@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, write_labels, Io};
-use crate::segment::{transfer_seeds, Method, Seeds, Segmenter, TrainedModel, TransferRule};
+use crate::segment::{transfer_labels, Method, Seeds, Segmenter, Template, TrainedModel, TransferRule};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
 
@@ -8,55 +8,117 @@ fn prepare(path: &str, io: &mut dyn Io) -> Result<Segmenter, String> {
     Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{path}: {e}"))
 }
 
-/// The template's labels per welded face: from a `.seg` file, or by segmenting it from seeds.
-fn template_labels(s: &Segmenter, labels: Option<&str>, seeds: Option<&str>, io: &mut dyn Io) -> Result<(Vec<u32>, usize), String> {
-    match (labels, seeds) {
-        (Some(path), _) => {
-            let l = read_labels(s, path, io)?;
-            let classes = l.iter().copied().max().unwrap_or(0) as usize + 1;
-            Ok((l, classes))
-        }
-        (None, Some(path)) => {
+/// Where a template's labels come from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TemplateLabels {
+    /// A `.seg` file: one label per input face.
+    Labels(String),
+    /// A seeds JSON, segmented first.
+    Seeds(String),
+}
+
+/// A template's labels per welded face, and the label names when the seeds file gives them.
+fn template_labels(s: &Segmenter, source: &TemplateLabels, io: &mut dyn Io) -> Result<(Vec<u32>, Option<Vec<String>>), String> {
+    match source {
+        TemplateLabels::Labels(path) => Ok((read_labels(s, path, io)?, None)),
+        TemplateLabels::Seeds(path) => {
             let seeds = Seeds::from_json(&String::from_utf8_lossy(&io.read(path)?)).map_err(|e| format!("{path}: {e}"))?;
             let resolved = seeds.resolve(&s.mesh.welded.clean_face).map_err(|e| format!("{path}: {e}"))?;
             let l = s.segment(&resolved, seeds.labels.len(), Method::Default).map_err(|e| e.to_string())?;
-            Ok((l, seeds.labels.len()))
+            Ok((l, Some(seeds.labels)))
         }
-        (None, None) => Err("give --source-labels or --source-seeds".into()),
     }
 }
 
 pub struct TransferArgs<'a> {
-    pub source: &'a str,
-    pub source_labels: Option<&'a str>,
-    pub source_seeds: Option<&'a str>,
+    /// Each template mesh with where its labels come from.
+    pub sources: &'a [(String, TemplateLabels)],
     pub target: &'a str,
     pub out: &'a str,
+    pub confidence_out: Option<&'a str>,
     pub rule: &'a str,
     pub timings: bool,
 }
 
-/// Aligns the target onto the labelled source, carries seeds across and segments the target.
+/// Labels the target from the labelled (or seeded) templates; writes its labels (and, if asked,
+/// one confidence in [0, 1] per input face).
 pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
     let start = Instant::now();
     let rule: TransferRule = args.rule.parse()?;
-    let source = prepare(args.source, io)?;
-    let (labels, classes) = template_labels(&source, args.source_labels, args.source_seeds, io)?;
-    let prepared_source = start.elapsed().as_secs_f64();
+    if args.sources.is_empty() {
+        return Err("give at least one --source with its --source-labels or --source-seeds".into());
+    }
+    let mut prepared = Vec::new();
+    let mut names: Option<(String, Vec<String>)> = None;
+    for (path, labels) in args.sources {
+        let s = prepare(path, io)?;
+        let (l, n) = template_labels(&s, labels, io)?;
+        if let Some(n) = n {
+            match &names {
+                Some((first, m)) if *m != n => return Err(format!("templates name their labels differently: {first} has {m:?}, {path} has {n:?}")),
+                _ => names = Some((path.clone(), n)),
+            }
+        }
+        prepared.push((s, l));
+    }
+    let classes = prepared.iter().flat_map(|(_, l)| l.iter().copied()).max().unwrap_or(0) as usize + 1;
+    let prepared_sources = start.elapsed().as_secs_f64();
     let target = prepare(args.target, io)?;
     let prepared_target = start.elapsed().as_secs_f64();
-    let (seeds, residual) = transfer_seeds(&source, &labels, &target, rule);
-    let result = target.segment_carried(&seeds, classes).map_err(|e| e.to_string())?;
-    write_labels(&target, &result, args.out, io)?;
+    let templates: Vec<Template> = prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
+    let result = transfer_labels(&templates, classes, &target, rule).map_err(|e| e.to_string())?;
+    write_labels(&target, &result.labels, args.out, io)?;
+    if let Some(path) = args.confidence_out {
+        let text: String = target.mesh.to_input_faces(&result.confidence, 0.0).iter().map(|c| format!("{c:.4}\n")).collect();
+        io.write(path, text.as_bytes())?;
+    }
     if args.timings {
+        let uncertain: f64 = (0..target.areas.len()).filter(|&f| result.confidence[f] < 0.5).map(|f| target.areas[f]).sum::<f64>() / target.areas.iter().sum::<f64>();
         let json = serde_json::json!({
-            "source": prepared_source, "target_spectrum": prepared_target - prepared_source,
+            "rule": rule.name(), "templates": templates.len(), "fusion": "mean of the templates' label distributions",
+            "sources": prepared_sources, "target_spectrum": prepared_target - prepared_sources,
             "transfer_and_segment": start.elapsed().as_secs_f64() - prepared_target,
-            "total": start.elapsed().as_secs_f64(), "alignment_residual": residual, "seeds": seeds.len(),
+            "total": start.elapsed().as_secs_f64(), "seeds": result.seeds.len(), "uncertain_share": uncertain,
         });
         io.stderr(&format!("{json}\n"));
     }
     Ok(())
+}
+
+/// Pairs each `--source` with the `--source-labels` or `--source-seeds` that follows it, in the
+/// order given on the command line (`args` without the program name).
+pub fn pair_sources(args: &[String]) -> Result<Vec<(String, TemplateLabels)>, String> {
+    let mut out: Vec<(String, Option<TemplateLabels>)> = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        let (flag, inline) = match args[i].split_once('=') {
+            Some((f, v)) if f.starts_with("--") => (f.to_string(), Some(v.to_string())),
+            _ => (args[i].clone(), None),
+        };
+        let takes = matches!(flag.as_str(), "--source" | "--source-labels" | "--source-seeds");
+        if takes {
+            let value = match inline {
+                Some(v) => v,
+                None => {
+                    i += 1;
+                    args.get(i).cloned().ok_or_else(|| format!("{flag} needs a value"))?
+                }
+            };
+            match flag.as_str() {
+                "--source" => out.push((value, None)),
+                other => {
+                    let Some(last) = out.last_mut().filter(|s| s.1.is_none()) else {
+                        return Err(format!("{other} {value}: give it right after its --source"));
+                    };
+                    last.1 = Some(if other == "--source-labels" { TemplateLabels::Labels(value) } else { TemplateLabels::Seeds(value) });
+                }
+            }
+        }
+        i += 1;
+    }
+    out.into_iter()
+        .map(|(s, l)| l.map(|l| (s.clone(), l)).ok_or_else(|| format!("--source {s}: give its --source-labels or --source-seeds")))
+        .collect()
 }
 
 /// Trains a model on pairs of meshes and `.seg` labels; writes it as JSON.

@@ -53,6 +53,11 @@ impl Welded {
 /// Relative tolerance: vertices closer than this fraction of the bounding-box diagonal merge.
 pub const WELD_TOLERANCE: f64 = 1e-6;
 
+/// A face whose area is below this fraction of the diagonal squared has no area to speak of
+/// (rounding noise of collinear corners); any real face, however small a screw it belongs to,
+/// is far above it.
+pub const MIN_RELATIVE_AREA: f64 = 1e-14;
+
 /// Merges vertices of `input` closer than `WELD_TOLERANCE`×diagonal, drops faces that become
 /// degenerate (repeated vertex, zero area) and vertices no face uses.
 pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
@@ -60,7 +65,8 @@ pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
     let diag = bbox.diagonal();
     let eps = (diag * WELD_TOLERANCE).max(f64::MIN_POSITIVE);
     let merged = merge_positions(&input.positions, eps);
-    let min_area2 = (diag * diag * 1e-14).max(f64::MIN_POSITIVE);
+    // Twice the area, against the diagonal squared: the test must not depend on the file's unit.
+    let min_double_area = (diag * diag * MIN_RELATIVE_AREA).max(f64::MIN_POSITIVE);
     let mut used = vec![u32::MAX; input.positions.len()];
     let mut mesh = TriMesh::default();
     let mut input_face = Vec::new();
@@ -71,7 +77,7 @@ pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
             continue;
         }
         let [pa, pb, pc] = [a, b, c].map(|i| input.positions[i as usize]);
-        if norm(cross(sub(pb, pa), sub(pc, pa))).powi(2) <= min_area2 {
+        if norm(cross(sub(pb, pa), sub(pc, pa))) <= min_double_area {
             continue;
         }
         let ids = [a, b, c].map(|i| {

@@ -10,11 +10,13 @@ pub enum SegmentError {
     NoSuchLabel { index: usize, label: usize, labels: usize },
     #[error("{0} labels: Lunette segments into 1 to 16 labels")]
     LabelCount(usize),
+    #[error("no template to transfer from")]
+    NoTemplates,
     #[error("no seeds: click at least one face of each part")]
     NoSeeds,
     #[error("seeds file: {0}")]
     Format(String),
-    #[error("unknown method '{0}' (default, report, random-walk)")]
+    #[error("unknown method '{0}' (default, crease-walk, report, random-walk)")]
     UnknownMethod(String),
     #[error(transparent)]
     Spectral(#[from] crate::spectral::SpectralError),

@@ -4,6 +4,7 @@
 mod accuracy;
 mod align;
 mod border_band;
+mod carried_seeds;
 mod cleanup;
 mod crease_distance;
 mod error;
@@ -20,10 +21,13 @@ mod random_walk;
 mod seeds;
 mod simulate_seeds;
 mod transfer;
+mod transfer_confidence;
+mod transfer_labels;
 
 pub use accuracy::area_accuracy;
-pub use align::{align, Similarity};
+pub use align::{align, refine_alignment, similarity_from_pairs, Similarity};
 pub use border_band::outside_border_band;
+pub use carried_seeds::carried_seeds;
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;
@@ -39,3 +43,5 @@ pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds, MAX_LABELS};
 pub use simulate_seeds::simulate_seeds;
 pub use transfer::{transfer_seeds, TransferRule};
+pub use transfer_confidence::transfer_confidence;
+pub use transfer_labels::{transfer_labels, Template, Transferred};

@@ -4,6 +4,7 @@ use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
 use crate::mesh::LoadedMesh;
+use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
 use std::cell::OnceCell;
@@ -41,6 +42,7 @@ pub struct Segmenter {
     /// `graph` as Dijkstra steps: with the cores' crease detour, and plain surface lengths.
     core_steps: OnceCell<CreaseSteps>,
     surface_steps: OnceCell<CreaseSteps>,
+    basis: OnceCell<SpectralBasis>,
 }
 
 impl Segmenter {
@@ -49,12 +51,22 @@ impl Segmenter {
         let (eigen, _) = spectrum(&mesh, options, progress)?;
         let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
-        Ok(Segmenter { mesh, eigen, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new() })
+        Ok(Segmenter { mesh, eigen, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new(), basis: OnceCell::new() })
     }
 
     /// The report's features, #F×k.
     pub fn abs_features(&self) -> &DMatrix<f64> {
         self.abs_features.get_or_init(|| abs_eigenfunctions(&self.mesh.welded.mesh, &self.eigen))
+    }
+
+    /// `graph` as Dijkstra steps of plain surface length.
+    pub fn surface_steps(&self) -> &CreaseSteps {
+        self.surface_steps.get_or_init(|| CreaseSteps::new(&self.graph, 0.0))
+    }
+
+    /// The spectrum at unit area, as correspondence uses it.
+    pub fn basis(&self) -> &SpectralBasis {
+        self.basis.get_or_init(|| SpectralBasis::new(&self.mesh.welded.mesh, &self.eigen))
     }
 
     /// Labels (#F welded faces) from seeds carried over from a template (`transfer_seeds`):
@@ -115,8 +127,7 @@ impl Segmenter {
         let first = self.walk_and_cut(cores, classes)?;
         // The first walk starts from small cores and leans towards the larger ones; from
         // everything the first labels settled, the walk across a border band is even-handed.
-        let surface = self.surface_steps.get_or_init(|| CreaseSteps::new(&self.graph, 0.0));
-        let mut settled = outside_border_band(&self.graph, surface, &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
+        let mut settled = outside_border_band(&self.graph, self.surface_steps(), &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
         settled.extend_from_slice(seeds);
         self.walk_and_cut(&settled, classes)
     }

@@ -9,9 +9,27 @@ pub enum TransferRule {
     Nearest,
     /// Among the `EIGEN_CANDIDATES` nearest, the face whose first 3 |φ| features match best.
     Eigen,
+    /// Every target face copies the label of the nearest template face after alignment.
+    Copy,
+    /// A functional map between the spectra refined by ZoomOut: labels carried point by point,
+    /// then made coherent on the target by the default method's walk and cut.
+    Fmap,
 }
 
 pub const EIGEN_CANDIDATES: usize = 150;
+
+impl TransferRule {
+    pub const ALL: [TransferRule; 4] = [TransferRule::Fmap, TransferRule::Copy, TransferRule::Nearest, TransferRule::Eigen];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TransferRule::Nearest => "nearest",
+            TransferRule::Eigen => "eigen",
+            TransferRule::Copy => "copy",
+            TransferRule::Fmap => "fmap",
+        }
+    }
+}
 
 impl std::str::FromStr for TransferRule {
     type Err = String;
@@ -19,7 +37,9 @@ impl std::str::FromStr for TransferRule {
         match s {
             "nearest" => Ok(TransferRule::Nearest),
             "eigen" => Ok(TransferRule::Eigen),
-            _ => Err(format!("unknown transfer rule '{s}' (nearest, eigen)")),
+            "copy" => Ok(TransferRule::Copy),
+            "fmap" => Ok(TransferRule::Fmap),
+            _ => Err(format!("unknown transfer rule '{s}' (fmap, copy, nearest, eigen)")),
         }
     }
 }

@@ -1,6 +1,6 @@
 use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, NoFiles};
-use crate::segment::{transfer_seeds, Method, Segmenter, TransferRule};
+use crate::segment::{transfer_labels, Method, Segmenter, Template, TransferRule};
 use crate::spectral::EigsOptions;
 use wasm_bindgen::prelude::*;
 
@@ -49,17 +49,20 @@ impl SegmentSession {
     }
 
     /// Labels this mesh from a labelled `template` session (`labels`: #F of the template's
-    /// welded faces, over `classes`): align, carry seeds over, segment. Returns
-    /// `{labels, seedFaces, seedLabels}`.
+    /// welded faces, over `classes`) through a functional map between the two spectra.
+    /// Returns `{labels, confidence, seedFaces, seedLabels}` (#F labels and confidences in
+    /// [0, 1]; the carried seeds a correction segments from with the user's own).
     pub fn transfer_from(&self, template: &SegmentSession, labels: Vec<u32>, classes: usize) -> Result<JsValue, JsError> {
         if labels.len() != template.segmenter.areas.len() || labels.iter().any(|&l| l as usize >= classes) {
             return Err(JsError::new("the template's labels do not fit the template mesh"));
         }
-        let (seeds, _) = transfer_seeds(&template.segmenter, &labels, &self.segmenter, TransferRule::Nearest);
-        let result = self.segmenter.segment_carried(&seeds, classes).map_err(|e| JsError::new(&e.to_string()))?;
+        let templates = [Template { segmenter: &template.segmenter, labels: &labels }];
+        let result = transfer_labels(&templates, classes, &self.segmenter, TransferRule::Fmap).map_err(|e| JsError::new(&e.to_string()))?;
+        let seeds = &result.seeds;
         let out = js_sys::Object::new();
         let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
-        let _ = set("labels", js_sys::Uint32Array::from(result.as_slice()).into());
+        let _ = set("labels", js_sys::Uint32Array::from(result.labels.as_slice()).into());
+        let _ = set("confidence", js_sys::Float64Array::from(result.confidence.as_slice()).into());
         let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
         let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
         Ok(out.into())

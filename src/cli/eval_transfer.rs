@@ -1,0 +1,153 @@
+use super::{load_mesh_file, read_labels, Io};
+use crate::segment::{area_accuracy, transfer_labels, Segmenter, Template, TransferRule};
+use crate::spectral::EigsOptions;
+
+pub struct EvalTransferArgs<'a> {
+    pub dir: &'a str,
+    /// The truth folder under `dir`: `semantic` or `semantic3`.
+    pub truth: &'a str,
+    pub rules: &'a [TransferRule],
+    pub verbose: bool,
+}
+
+/// A model of the folder: its prepared mesh and its truth (#F welded faces).
+struct Model {
+    id: String,
+    segmenter: Segmenter,
+    truth: Vec<u32>,
+}
+
+/// Scores transfer between frames: every model with a truth file as the template of every other
+/// (labels kept as they come: a label carried with the wrong meaning counts as wrong), and every
+/// model from all the others at once. Prints, per rule, mean / median / min area accuracy, the
+/// mean IoU of each class, and the share of the errors (by area) that fall on faces of
+/// confidence below 0.5, against the share of the surface those faces cover.
+pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
+    let models = load_models(args, io)?;
+    let classes = models.iter().flat_map(|m| m.truth.iter().copied()).max().unwrap_or(0) as usize + 1;
+    let mut out = format!(
+        "Transfer onto {} models of {}/{} (labels as they come)\n\n| rule | templates | mean | median | min | {} | errors below 0.5 confidence, of the surface |\n|---|---|---:|---:|---:|{}---:|\n",
+        models.len(),
+        args.dir,
+        args.truth,
+        (0..classes).map(|c| format!("IoU {c}")).collect::<Vec<_>>().join(" | "),
+        "---:|".repeat(classes)
+    );
+    for &rule in args.rules {
+        let mut single = Scores::default();
+        let mut all = Scores::default();
+        for target in &models {
+            for source in models.iter().filter(|m| m.id != target.id) {
+                let score = score_pair(&[source], target, classes, rule)?;
+                if args.verbose {
+                    io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": source.id, "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
+                }
+                single.push(score);
+            }
+            let others: Vec<&Model> = models.iter().filter(|m| m.id != target.id).collect();
+            let score = score_pair(&others, target, classes, rule)?;
+            if args.verbose {
+                io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": "all others", "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
+            }
+            all.push(score);
+        }
+        out.push_str(&single.row(rule.name(), "one", classes));
+        out.push_str(&all.row(rule.name(), "all others", classes));
+    }
+    io.stdout(&out);
+    Ok(())
+}
+
+fn load_models(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<Vec<Model>, String> {
+    let truth_dir = format!("{}/{}", args.dir, args.truth);
+    let mut ids: Vec<String> = io.list_dir(&truth_dir)?.into_iter().filter_map(|f| f.strip_suffix(".lab").map(String::from)).collect();
+    ids.sort();
+    if ids.len() < 2 {
+        return Err(format!("{truth_dir}: transfer needs at least two models with a .lab file"));
+    }
+    let mut models = Vec::new();
+    for id in ids {
+        let mesh = load_mesh_file(&format!("{}/off/{id}.off", args.dir), io)?;
+        let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
+        let truth = read_labels(&segmenter, &format!("{truth_dir}/{id}.lab"), io)?;
+        models.push(Model { id, segmenter, truth });
+    }
+    Ok(models)
+}
+
+/// One transfer's scores.
+struct Score {
+    accuracy: f64,
+    iou: Vec<Option<f64>>,
+    /// Area of wrong faces, and of wrong faces below 0.5 confidence.
+    wrong: (f64, f64),
+    /// Share of the surface below 0.5 confidence.
+    uncertain: f64,
+}
+
+fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: TransferRule) -> Result<Score, String> {
+    let templates: Vec<Template> = sources.iter().map(|m| Template { segmenter: &m.segmenter, labels: &m.truth }).collect();
+    let got = transfer_labels(&templates, classes, &target.segmenter, rule).map_err(|e| format!("{}: {e}", target.id))?;
+    let areas = &target.segmenter.areas;
+    let wrong_faces = (0..areas.len()).filter(|&f| got.labels[f] != target.truth[f]);
+    let wrong = wrong_faces.fold((0.0, 0.0), |(all, low), f| (all + areas[f], low + if got.confidence[f] < 0.5 { areas[f] } else { 0.0 }));
+    let uncertain = (0..areas.len()).filter(|&f| got.confidence[f] < 0.5).map(|f| areas[f]).sum::<f64>() / areas.iter().sum::<f64>();
+    Ok(Score { accuracy: area_accuracy(&got.labels, &target.truth, areas), iou: class_iou(&got.labels, &target.truth, areas, classes), wrong, uncertain })
+}
+
+/// Per class, intersection over union by area (None where the class is in neither labelling).
+pub fn class_iou(labels: &[u32], truth: &[u32], areas: &[f64], classes: usize) -> Vec<Option<f64>> {
+    (0..classes as u32)
+        .map(|c| {
+            let (mut inter, mut union) = (0.0, 0.0);
+            for f in 0..labels.len() {
+                let (a, b) = (labels[f] == c, truth[f] == c);
+                if a && b {
+                    inter += areas[f];
+                }
+                if a || b {
+                    union += areas[f];
+                }
+            }
+            (union > 0.0).then(|| inter / union)
+        })
+        .collect()
+}
+
+#[derive(Default)]
+struct Scores {
+    accuracy: Vec<f64>,
+    iou: Vec<Vec<Option<f64>>>,
+    wrong: (f64, f64),
+    uncertain: Vec<f64>,
+}
+
+impl Scores {
+    fn push(&mut self, s: Score) {
+        self.accuracy.push(s.accuracy);
+        self.iou.push(s.iou);
+        self.wrong = (self.wrong.0 + s.wrong.0, self.wrong.1 + s.wrong.1);
+        self.uncertain.push(s.uncertain);
+    }
+
+    fn row(&self, rule: &str, templates: &str, classes: usize) -> String {
+        let mut sorted = self.accuracy.clone();
+        sorted.sort_by(f64::total_cmp);
+        let n = sorted.len().max(1);
+        let mean = sorted.iter().sum::<f64>() / n as f64;
+        let ious: Vec<String> = (0..classes)
+            .map(|c| {
+                let v: Vec<f64> = self.iou.iter().filter_map(|i| i[c]).collect();
+                format!("{:.3}", v.iter().sum::<f64>() / v.len().max(1) as f64)
+            })
+            .collect();
+        let share = if self.wrong.0 > 0.0 { self.wrong.1 / self.wrong.0 } else { 1.0 };
+        let uncertain = self.uncertain.iter().sum::<f64>() / n as f64;
+        format!(
+            "| {rule} | {templates} | {mean:.4} | {:.4} | {:.4} | {} | {share:.2} of {uncertain:.3} |\n",
+            sorted.get(sorted.len() / 2).copied().unwrap_or(0.0),
+            sorted.first().copied().unwrap_or(0.0),
+            ious.join(" | ")
+        )
+    }
+}

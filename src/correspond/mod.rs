@@ -1,0 +1,16 @@
+//! Correspondence between two meshes through their Laplace–Beltrami spectra: descriptors,
+//! functional maps (Ovsjanikov et al. 2012), point maps and labels carried along them.
+
+mod functional_map;
+mod label_distribution;
+mod nearest_rows;
+mod spectral_basis;
+mod spectral_point_map;
+mod wks;
+
+pub use functional_map::{functional_map, FmapOptions};
+pub use label_distribution::{face_label_distribution, vertex_label_distribution};
+pub use nearest_rows::nearest_rows;
+pub use spectral_basis::SpectralBasis;
+pub use spectral_point_map::{spectral_point_map, PointMapOptions};
+pub use wks::wks;

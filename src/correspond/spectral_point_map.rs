@@ -1,0 +1,62 @@
+use super::wks::ZERO_EIGENVALUE;
+use super::{functional_map, nearest_rows, wks, FmapOptions, SpectralBasis};
+use nalgebra::DMatrix;
+
+/// Settings of [`spectral_point_map`].
+#[derive(Debug, Clone, Copy)]
+pub struct PointMapOptions {
+    pub fmap: FmapOptions,
+    /// Wave Kernel Signature energies, of which every `descriptor_step`-th is used.
+    pub energies: usize,
+    pub descriptor_step: usize,
+    /// At most this many source vertices are candidates of the point map.
+    pub samples: usize,
+}
+
+impl Default for PointMapOptions {
+    fn default() -> Self {
+        PointMapOptions { fmap: FmapOptions::default(), energies: 100, descriptor_step: 5, samples: 2500 }
+    }
+}
+
+/// A point map from `target` to `source` (#Vt source vertex indices): WKS descriptors on a
+/// shared energy range, a functional map from them, then every target vertex sent to the
+/// nearest source sample in the spectral embedding. Also returns the map C.
+/// ZoomOut refinement (Melzi et al. 2019) was measured worse on glasses (docs/transfer.md).
+pub fn spectral_point_map(source: &SpectralBasis, target: &SpectralBasis, options: &PointMapOptions) -> (Vec<usize>, DMatrix<f64>) {
+    let range = shared_energy_range(&source.values, &target.values);
+    let d_s = every_nth_column(&wks(source, options.energies, range), options.descriptor_step);
+    let d_t = every_nth_column(&wks(target, options.energies, range), options.descriptor_step);
+    let c = functional_map(source, target, &d_s, &d_t, &options.fmap);
+    let source_samples = strided(source.vectors.nrows(), options.samples);
+    let (kt, ks) = (c.nrows(), c.ncols());
+    let mapped = rows_of(&source.first(ks), &source_samples) * c.transpose();
+    let nearest = nearest_rows(&target.first(kt), &mapped);
+    (nearest.into_iter().map(|i| source_samples[i]).collect(), c)
+}
+
+/// The log-eigenvalue range both spectra cover (unit-area eigenvalues, zeros left out).
+fn shared_energy_range(a: &[f64], b: &[f64]) -> (f64, f64) {
+    let first = |v: &[f64]| v.iter().copied().find(|&l| l > ZERO_EIGENVALUE).unwrap_or(1.0);
+    let last = |v: &[f64]| v.last().copied().unwrap_or(10.0);
+    let lo = first(a).max(first(b)).ln();
+    let hi = last(a).min(last(b)).ln();
+    if hi > lo { (lo, hi) } else { (lo, lo + 1.0) }
+}
+
+/// Up to `count` indices of 0..n, evenly strided (all of them when n ≤ count).
+fn strided(n: usize, count: usize) -> Vec<usize> {
+    let step = n.div_ceil(count.max(1)).max(1);
+    (0..n).step_by(step).collect()
+}
+
+/// Columns 0, step, 2·step, … of `m`.
+fn every_nth_column(m: &DMatrix<f64>, step: usize) -> DMatrix<f64> {
+    let cols: Vec<usize> = (0..m.ncols()).step_by(step.max(1)).collect();
+    DMatrix::from_fn(m.nrows(), cols.len(), |r, c| m[(r, cols[c])])
+}
+
+/// The rows `rows` of `m`.
+fn rows_of(m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), m.ncols(), |r, c| m[(rows[r], c)])
+}

@@ -1,0 +1,84 @@
+use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Method, PointIndex, SegmentError, Segmenter, TransferRule};
+use crate::correspond::{face_label_distribution, spectral_point_map, vertex_label_distribution, PointMapOptions};
+use nalgebra::DMatrix;
+
+/// A labelled frame to carry labels from: its prepared mesh and #F welded-face labels.
+#[derive(Clone, Copy)]
+pub struct Template<'a> {
+    pub segmenter: &'a Segmenter,
+    pub labels: &'a [u32],
+}
+
+/// Labels carried onto a target.
+#[derive(Debug, Clone)]
+pub struct Transferred {
+    /// #F welded faces.
+    pub labels: Vec<u32>,
+    /// #F in [0, 1]: how much the templates agree on each face's label.
+    pub confidence: Vec<f64>,
+    /// The seeds (face, label) the labels were segmented from (none for `copy`): a user's
+    /// correction segments from them and the user's own seeds.
+    pub seeds: Vec<(usize, u32)>,
+}
+
+/// Seeds placed per label from the carried labels, as many as a careful user places.
+const SEEDS_PER_LABEL: usize = 10;
+
+/// Labels for `target` (#F welded faces over `classes` labels) from `templates`, by `rule`.
+/// Several templates are fused per face: their label distributions are averaged. `fmap`
+/// seeds the default segmentation where the carried labels are clear (`carried_seeds`).
+pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmenter, rule: TransferRule) -> Result<Transferred, SegmentError> {
+    if templates.is_empty() {
+        return Err(SegmentError::NoTemplates);
+    }
+    let mut p = DMatrix::zeros(target.areas.len(), classes);
+    for t in templates {
+        p += match rule {
+            TransferRule::Fmap => spectral_distribution(t, classes, target),
+            _ => aligned_distribution(t, classes, target),
+        };
+    }
+    p /= templates.len() as f64;
+    let (labels, seeds) = match rule {
+        TransferRule::Nearest | TransferRule::Eigen => {
+            let mut seeds = Vec::new();
+            for t in templates {
+                seeds.extend(transfer_seeds(t.segmenter, t.labels, target, rule).0);
+            }
+            (target.segment_carried(&seeds, classes)?, seeds)
+        }
+        TransferRule::Copy => (argmax(&p), Vec::new()),
+        TransferRule::Fmap => {
+            let seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
+            (target.segment(&seeds, classes, Method::Default)?, seeds)
+        }
+    };
+    let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &p, &labels);
+    Ok(Transferred { labels, confidence, seeds })
+}
+
+/// #Ft×K: each target face takes the label distribution of the template vertices its own
+/// vertices map to through the spectra.
+fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
+    let (map, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &PointMapOptions::default());
+    let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
+    face_label_distribution(&target.mesh.welded.mesh, &map, &per_vertex)
+}
+
+/// #Ft×K one-hot: the label of the template face nearest each target face after aligning the
+/// target onto the template (principal axes with a sign search, then ICP).
+fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
+    let (sim, _) = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
+    let tree = PointIndex::new(&t.segmenter.mesh.welded.mesh.centroids());
+    let mut p = DMatrix::zeros(target.areas.len(), classes);
+    for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
+        p[(f, t.labels[tree.nearest(sim.apply(c))] as usize)] = 1.0;
+    }
+    p
+}
+
+fn argmax(p: &DMatrix<f64>) -> Vec<u32> {
+    p.row_iter()
+        .map(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a))).unwrap_or(0) as u32)
+        .collect()
+}
