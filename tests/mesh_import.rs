@@ -172,3 +172,20 @@ fn bad_inputs_give_typed_errors() {
     let stl = tetra_stl_binary();
     assert!(matches!(read("a.stl", &stl[..stl.len() - 7]), Err(MeshError::Truncated { .. })));
 }
+
+#[test]
+fn welding_keeps_small_real_faces_whatever_the_unit() {
+    let files = FileMap(vec![("scene.bin".into(), shared!("real-frames/plastic-sunglasses/scene.bin").to_vec())]);
+    let m = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
+    assert_eq!(m.input.face_count(), 30168);
+    let kept: Vec<usize> = [1e-3, 1.0, 1e3]
+        .iter()
+        .map(|&scale| {
+            let mut input = m.input.clone();
+            input.positions.iter_mut().for_each(|p| *p = p.map(|c| c * scale));
+            lunette::mesh::weld(&input).unwrap().mesh.face_count()
+        })
+        .collect();
+    assert_eq!(kept, vec![m.welded.mesh.face_count(); 3], "faces kept at ×0.001, ×1, ×1000");
+    assert!(m.welded.dropped_faces() <= 30, "{} of 30168 faces dropped", m.welded.dropped_faces());
+}

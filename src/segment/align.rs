@@ -94,31 +94,6 @@ pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
     (sim, residual / r_dst)
 }
 
-/// `start` (bringing `target` onto `template`, e.g. from a correspondence) refined by
-/// point-to-plane ICP; returns it and its residual relative to the template's size.
-pub fn refine_alignment(template: &TriMesh, target: &TriMesh, start: Similarity) -> (Similarity, f64) {
-    let (src, dst) = (samples(target), samples(template));
-    let (_, r_dst, _) = frame(&dst.points);
-    let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
-    let (sim, residual) = icp(start, &src, &dst, &tree, ICP_ITERATIONS);
-    (sim, residual / r_dst)
-}
-
-/// The similarity (reflections allowed) that best brings points `from` onto `to` (#N×3 each,
-/// paired by index) in least squares (Umeyama 1991).
-pub fn similarity_from_pairs(from: &[[f64; 3]], to: &[[f64; 3]]) -> Similarity {
-    let n = from.len().max(1) as f64;
-    let (a, b): (Vec<Vector3<f64>>, Vec<Vector3<f64>>) = (from.iter().map(|&p| Vector3::from(p)).collect(), to.iter().map(|&p| Vector3::from(p)).collect());
-    let (ca, cb) = (a.iter().sum::<Vector3<f64>>() / n, b.iter().sum::<Vector3<f64>>() / n);
-    let cov = a.iter().zip(&b).map(|(p, q)| (q - cb) * (p - ca).transpose()).sum::<Matrix3<f64>>() / n;
-    let var = a.iter().map(|p| (p - ca).norm_squared()).sum::<f64>() / n;
-    let svd = cov.svd(true, true);
-    let (u, v_t) = (svd.u.unwrap_or_else(Matrix3::identity), svd.v_t.unwrap_or_else(Matrix3::identity));
-    let rotation = u * v_t;
-    let scale = if var > 0.0 { svd.singular_values.sum() / var } else { 1.0 };
-    Similarity { scale, rotation, translation: cb - rotation * ca * scale }
-}
-
 /// Point-to-plane ICP from `start`; returns the refined transform and its RMS residual.
 fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, iterations: usize) -> (Similarity, f64) {
     let mut sim = start;

@@ -25,7 +25,7 @@ mod transfer_confidence;
 mod transfer_labels;
 
 pub use accuracy::area_accuracy;
-pub use align::{align, refine_alignment, similarity_from_pairs, Similarity};
+pub use align::{align, Similarity};
 pub use border_band::outside_border_band;
 pub use carried_seeds::carried_seeds;
 pub use cleanup::merge_seedless_regions;

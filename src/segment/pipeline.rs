@@ -74,7 +74,7 @@ impl Segmenter {
     /// landed across a border, and growing it spreads the mistake (PSB, each model's first human
     /// segmentation carried onto the 9 others, 90 pairs, area accuracy against the best-matching
     /// human segmentation: grown 3× nearer 0.8726, 5× 0.8841, 10× 0.8933, 20× 0.8977, not grown
-    /// 0.9019; session 3's default 0.8733).
+    /// 0.9019; docs/transfer.md).
     pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
     }
