@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 echo "== native tests"
-cargo test --release
+cargo test --profile fast-test
 echo "== wasm tests (Node)"
 cargo test --release --target wasm32-unknown-unknown --lib --tests
 echo "== page tests (headless Chromium)"

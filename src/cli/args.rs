@@ -119,8 +119,9 @@ pub enum Command {
         #[arg(long, value_delimiter = ',')]
         models: Option<Vec<String>>,
     },
-    /// Score transfer between the models of a PSB-layout folder against semantic truth
-    /// (DIR/off/ID.off, DIR/TRUTH/ID.lab): each model onto every other, and from all others.
+    /// Score transfer between the models of a folder against their truth (PSB layout:
+    /// DIR/off/ID.off, DIR/TRUTH/ID.lab; or DIR/ID/scene.gltf with DIR/ID/truth.seg): each model
+    /// onto every other, and from all others.
     EvalTransfer {
         dir: String,
         /// The truth folder: semantic (front/temple) or semantic3 (temple/rim/bridge).

@@ -11,23 +11,28 @@ pub struct EvalArgs<'a> {
 }
 
 /// Scores every method on every human segmentation under `dir` (PSB layout: off/ID.off,
-/// seg/ID/ID_K.seg) with a simulated user's seeds; prints the mean area accuracy per method and
+/// seg/ID/ID_K.seg; or one folder per frame, ID/scene.gltf with ID/truth.seg) with a simulated user's seeds; prints the mean area accuracy per method and
 /// budget as a Markdown table, and one JSON line per segmentation on stderr.
 pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
-    let mut ids: Vec<String> = io
-        .list_dir(&format!("{}/off", args.dir))?
-        .into_iter()
-        .filter_map(|f| f.strip_suffix(".off").map(String::from))
-        .filter(|id| args.models.is_none_or(|m| m.contains(id)))
-        .collect();
+    let psb = io.list_dir(args.dir)?.iter().any(|e| e == "off");
+    let mut ids: Vec<String> = if psb {
+        io.list_dir(&format!("{}/off", args.dir))?.into_iter().filter_map(|f| f.strip_suffix(".off").map(String::from)).collect()
+    } else {
+        io.list_dir(args.dir)?.into_iter().filter(|e| !e.contains('.')).collect()
+    };
+    ids.retain(|id| args.models.is_none_or(|m| m.contains(id)));
     ids.sort();
     let cells = args.methods.len() * args.budgets.len();
     let mut sums = vec![0.0; cells];
     let (mut count, mut human) = (0usize, Vec::new());
     for id in &ids {
-        let mesh = load_mesh_file(&format!("{}/off/{id}.off", args.dir), io)?;
+        let (mesh_path, seg_dir) = if psb {
+            (format!("{}/off/{id}.off", args.dir), format!("{}/seg/{id}", args.dir))
+        } else {
+            (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}", args.dir))
+        };
+        let mesh = load_mesh_file(&mesh_path, io)?;
         let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
-        let seg_dir = format!("{}/seg/{id}", args.dir);
         let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
         segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));
         let truths = segs.iter().map(|seg| read_labels(&segmenter, &format!("{seg_dir}/{seg}"), io)).collect::<Result<Vec<_>, _>>()?;

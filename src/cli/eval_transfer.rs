@@ -59,17 +59,30 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
 }
 
 fn load_models(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<Vec<Model>, String> {
+    let entries = io.list_dir(args.dir)?;
+    // Two layouts: PSB's (off/ID.off, TRUTH/ID.lab) and one folder per frame (ID/scene.gltf
+    // with its buffers and ID/truth.seg, as real-frames/ holds them).
+    let psb = entries.iter().any(|e| e == "off");
     let truth_dir = format!("{}/{}", args.dir, args.truth);
-    let mut ids: Vec<String> = io.list_dir(&truth_dir)?.into_iter().filter_map(|f| f.strip_suffix(".lab").map(String::from)).collect();
+    let mut ids: Vec<String> = if psb {
+        io.list_dir(&truth_dir)?.into_iter().filter_map(|f| f.strip_suffix(".lab").map(String::from)).collect()
+    } else {
+        entries.into_iter().filter(|e| !e.contains('.')).collect()
+    };
     ids.sort();
     if ids.len() < 2 {
-        return Err(format!("{truth_dir}: transfer needs at least two models with a .lab file"));
+        return Err(format!("{}: transfer needs at least two models with truth", args.dir));
     }
     let mut models = Vec::new();
     for id in ids {
-        let mesh = load_mesh_file(&format!("{}/off/{id}.off", args.dir), io)?;
+        let (mesh_path, truth_path) = if psb {
+            (format!("{}/off/{id}.off", args.dir), format!("{truth_dir}/{id}.lab"))
+        } else {
+            (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}/truth.seg", args.dir))
+        };
+        let mesh = load_mesh_file(&mesh_path, io)?;
         let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
-        let truth = read_labels(&segmenter, &format!("{truth_dir}/{id}.lab"), io)?;
+        let truth = read_labels(&segmenter, &truth_path, io)?;
         models.push(Model { id, segmenter, truth });
     }
     Ok(models)

@@ -1,4 +1,4 @@
-use super::{core_steps, face_graph, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
@@ -135,7 +135,8 @@ impl Segmenter {
     /// Labels (#F): a crease-aware walk from `fixed` (face, label), borders made short by the
     /// graph cut (`fixed` faces keep their label), seedless islands merged.
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let p = random_walk(&self.graph, fixed, classes)?;
+        let mut p = random_walk(&self.graph, fixed, classes)?;
+        label_unreached(&mut p, &self.graph.centroids);
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);

@@ -60,9 +60,9 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
 /// #Ft×K: each target face takes the label distribution of the template vertices its own
 /// vertices map to through the spectra.
 fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
-    let (map, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &PointMapOptions::default());
+    let (pull, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &PointMapOptions::default());
     let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
-    face_label_distribution(&target.mesh.welded.mesh, &map, &per_vertex)
+    face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex)
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face after aligning the

@@ -2,8 +2,7 @@
 //! generated frames of other proportions, and between different PSB frames against semantic
 //! truth with labels kept as they come (front must stay front).
 
-mod common;
-use common::{psb_off, shared};
+use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::segment::{area_accuracy, transfer_labels, Segmenter, Template, TransferRule};
@@ -50,7 +49,7 @@ fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, tr
 
 /// A PSB model prepared, with its front/temple truth per welded face.
 fn psb_semantic(id: u32, lab: &[u8]) -> (Segmenter, Vec<u32>) {
-    let s = Segmenter::new(common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::new(crate::common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
     let per_input: Vec<u32> = String::from_utf8_lossy(lab).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
     (s, truth)
@@ -80,7 +79,7 @@ fn front_and_temples_keep_their_meaning_on_other_frames() {
 
 #[test]
 fn psb_segmentation_transfers_onto_a_posed_remeshed_copy() {
-    let template = common::load("41.off", psb_off(41)).welded.mesh;
+    let template = crate::common::load("41.off", psb_off(41)).welded.mesh;
     let labels: Vec<u32> = String::from_utf8_lossy(shared!("psb-glasses/seg/41/41_0.seg")).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let (target, parent) = pose(&template, [0.7, -1.9, 2.4], 3.7, true);
     let truth: Vec<u32> = parent.iter().map(|&p| labels[p]).collect();

@@ -1,7 +1,6 @@
 //! Seeded segmentation against human segmentations and the generator's truth.
 
-mod common;
-use common::{load, psb_off, shared};
+use crate::common::{load, psb_off, shared};
 use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
@@ -144,4 +143,42 @@ fn matched_agreement_ignores_label_ids() {
     assert!((matched_agreement(&[0, 0, 1, 2], &[0, 1, 2, 3], &areas) - 7.0 / 8.0).abs() < 1e-9);
     // One-to-one: two labels may not both take the same one (best is 4 + 2 of 8 here).
     assert!((matched_agreement(&[0, 0, 0, 1], &[0, 0, 1, 1], &areas) - 6.0 / 8.0).abs() < 1e-9);
+}
+
+/// The 15-piece plastic sunglasses of `real-frames/` with its hand-made truth (temple, front,
+/// lens, nose pad, hardware), per welded face.
+fn plastic_sunglasses() -> (Segmenter, Vec<u32>) {
+    let files = lunette::mesh::FileMap(vec![("scene.bin".into(), shared!("real-frames/plastic-sunglasses/scene.bin").to_vec())]);
+    let mesh = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
+    let s = segmenter(mesh);
+    let per_input = truth_of(shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
+    (s, truth)
+}
+
+#[test]
+fn a_real_frame_in_many_pieces_is_recovered_from_seeds() {
+    let (s, truth) = plastic_sunglasses();
+    assert!(s.mesh.topology.components > 10, "{} pieces", s.mesh.topology.components);
+    let (ten, three) = (score(&s, &truth, 10, 3, Method::Default), score(&s, &truth, 3, 1, Method::Default));
+    eprintln!("plastic sunglasses: {ten:.4} / {three:.4}");
+    assert!(ten >= 0.98 && three >= 0.97, "{ten} / {three}");
+}
+
+#[test]
+fn a_piece_no_seed_reaches_takes_the_nearest_labelled_piece() {
+    let (s, truth) = plastic_sunglasses();
+    // Seeds on everything but the hardware (label 4): its pieces must not take a label by
+    // accident, but the label of the piece they sit in or on.
+    let seeds: Vec<(usize, u32)> = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 10, 3).into_iter().filter(|x| x.1 != 4).collect();
+    let labels = s.segment(&seeds, 4, Method::Default).unwrap();
+    let tree = lunette::mesh::PointIndex::new(&(0..truth.len()).filter(|&f| truth[f] != 4).map(|f| s.graph.centroids[f]).collect::<Vec<_>>());
+    let others: Vec<usize> = (0..truth.len()).filter(|&f| truth[f] != 4).collect();
+    let hardware: Vec<usize> = (0..truth.len()).filter(|&f| truth[f] == 4).collect();
+    let area = |faces: &mut dyn Iterator<Item = usize>| faces.map(|f| s.areas[f]).sum::<f64>();
+    let agree = area(&mut hardware.iter().copied().filter(|&f| labels[f] == labels[others[tree.nearest(s.graph.centroids[f])]]));
+    let share = agree / area(&mut hardware.iter().copied());
+    eprintln!("hardware area labelled as the nearest other part: {share:.3}");
+    // Without the nearest-piece rule none of it did (0.0): unreached faces took label 0.
+    assert!(share >= 0.75, "{share} of the hardware's area took the nearest labelled part's label");
 }

@@ -1,7 +1,6 @@
 //! Every shared mesh loads, welding recovers OFF connectivity, and each format reads right.
 
-mod common;
-use common::{load, psb_off, shared, PSB_IDS};
+use crate::common::{load, psb_off, shared, PSB_IDS};
 use lunette::mesh::{load_mesh, read_mesh, FileMap, MeshError, NoFiles};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

@@ -1,6 +1,5 @@
 //! The Lanczos solver against dense solves, the sphere's known spectrum, disconnected pieces.
 
-mod common;
 use lunette::generate::{generate_frame, icosphere, FrameParams};
 use lunette::mesh::{topology, TriMesh};
 use lunette::spectral::{cotmatrix, eigs, eigs_dense, massmatrix, Eigen, EigsOptions};
@@ -113,7 +112,7 @@ fn same_mesh_same_eigenpairs() {
 
 #[test]
 fn psb_glasses_spectrum_is_sound() {
-    let mesh = common::load("45.off", common::psb_off(45));
+    let mesh = crate::common::load("45.off", crate::common::psb_off(45));
     let e = lunette::spectral::spectrum(&mesh, &EigsOptions::default(), &mut |_| true).unwrap().0;
     assert_eq!(e.values.len(), 50);
     assert!(e.values[0].abs() < 1e-8 && e.values[1] > 0.0);

@@ -1,6 +1,5 @@
 //! The synthetic frame is one closed manifold piece with every part present.
 
-mod common;
 use lunette::generate::{generate_frame, FrameParams};
 use lunette::mesh::{topology, write_glb};
 #[cfg(target_arch = "wasm32")]
@@ -37,7 +36,7 @@ fn faces_grow_with_resolution() {
 fn glb_round_trip_keeps_the_mesh() {
     let frame = generate_frame(&FrameParams { resolution: 60, ..Default::default() });
     let glb = write_glb(&frame.mesh, None);
-    let back = common::load("f.glb", &glb);
+    let back = crate::common::load("f.glb", &glb);
     assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
     assert_eq!(back.welded.mesh.vertex_count(), frame.mesh.vertex_count());
 }
@@ -52,6 +51,6 @@ fn labelled_glb_reads_back_with_one_primitive_per_label() {
     let json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
     assert_eq!(json["meshes"][0]["primitives"].as_array().unwrap().len(), frame.names.len());
     assert_eq!(json["materials"][1]["name"], "circle");
-    let back = common::load("labelled.glb", &glb);
+    let back = crate::common::load("labelled.glb", &glb);
     assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
 }

@@ -51,7 +51,7 @@ fn truncated_lying_and_garbage_files_are_refused() {
 #[test]
 fn fuzzer_findings_stay_fixed() {
     const NAMES: [&str; 7] = ["m.glb", "m.gltf", "m.off", "m.obj", "m.stl", "m.ply", "m.unknown"];
-    let findings: [&[u8]; 1] = [include_bytes!("data/fuzz/gltf-position-accessor-out-of-range")];
+    let findings: [&[u8]; 1] = [include_bytes!("../data/fuzz/gltf-position-accessor-out-of-range")];
     for data in findings {
         let (&pick, bytes) = data.split_first().unwrap();
         let files = lunette::mesh::FileMap(vec![("m.bin".into(), bytes.to_vec())]);

@@ -1,0 +1,13 @@
+//! Every Rust test as modules of one binary, natively and in wasm under Node: one compile and
+//! one link instead of one per file.
+
+mod common;
+
+mod bad_input;
+mod cli;
+mod generate;
+mod mesh_import;
+mod model;
+mod segment;
+mod spectral;
+mod transfer;
