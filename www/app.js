@@ -4,6 +4,8 @@ import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 import * as store from './store.js';
 
 const SAMPLE_RESOLUTION = 120;
+/** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
+const MAX_LABELS = 64;
 const PALETTE = [[217, 95, 2], [27, 158, 119], [117, 112, 179], [231, 41, 138], [102, 166, 30], [230, 171, 2], [166, 118, 29], [31, 120, 180], [227, 26, 28]];
 const GREY = [185, 185, 185];
 const $ = (selector) => document.querySelector(selector);
@@ -45,8 +47,16 @@ function restoreSeeds(from, to) {
 function say(text) { $('#status').textContent = text; }
 function warn(text) { const a = $('#alert'); a.textContent = text; a.hidden = !text; }
 
+/** Label `label`'s colour: the fixed nine, then hues spread by the golden angle. */
+function labelColour(label) {
+  if (label < PALETTE.length) return PALETTE[label];
+  const hue = ((label - PALETTE.length) * 137.508) % 360;
+  const f = (n) => { const k = (n + hue / 30) % 12; return Math.round(255 * (0.55 - 0.4 * Math.max(-1, Math.min(k - 3, 9 - k, 1)))); };
+  return [f(0), f(8), f(4)];
+}
+
 function colourOf(label, strength) {
-  const c = PALETTE[label % PALETTE.length];
+  const c = labelColour(label);
   return c.map((v, k) => Math.round(GREY[k] + (v - GREY[k]) * strength));
 }
 
@@ -58,7 +68,7 @@ function paint() {
     const c = state.result ? colourOf(state.result[f], 0.55) : GREY;
     rgb.set(c, f * 3);
   }
-  for (const [face, label] of state.seeds) rgb.set(PALETTE[label % PALETTE.length].map((v) => Math.round(v * 0.6)), face * 3);
+  for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
   draw();
 }
@@ -80,7 +90,7 @@ function renderPalette() {
     li.tabIndex = 0;
     const swatch = document.createElement('span');
     swatch.className = 'swatch';
-    swatch.style.background = `rgb(${PALETTE[i % PALETTE.length].join(',')})`;
+    swatch.style.background = `rgb(${labelColour(i).join(',')})`;
     const text = document.createElement('span');
     text.className = 'name';
     text.textContent = `${i + 1}. ${name}`;
@@ -97,7 +107,7 @@ function renderPalette() {
 }
 
 function addLabel() {
-  if (state.labels.length >= 16) { warn('Lunette segments into at most 16 labels.'); return; }
+  if (state.labels.length >= MAX_LABELS) { warn(`Lunette segments into at most ${MAX_LABELS} labels.`); return; }
   state.labels.push(`part ${state.labels.length + 1}`);
   state.current = state.labels.length - 1;
   state.result = null;
@@ -263,7 +273,7 @@ async function transferFromTemplate() {
 
 function exportGltf() {
   if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
-  const colors = Uint8Array.from(state.labels.flatMap((_, i) => PALETTE[i % PALETTE.length]));
+  const colors = Uint8Array.from(state.labels.flatMap((_, i) => labelColour(i)));
   download(state.mesh.export_glb(state.result, state.labels, colors), `${baseName()}-labelled.glb`, 'model/gltf-binary');
   state.dirty = false;
 }
@@ -279,7 +289,7 @@ function saveSeeds() {
 function loadSeeds(text) {
   try {
     const data = JSON.parse(text);
-    if (!Array.isArray(data.labels) || !Array.isArray(data.seeds) || data.labels.length < 1 || data.labels.length > 16) throw new Error('expected {"labels": [...], "seeds": [{"face", "label"}]} with 1 to 16 labels');
+    if (!Array.isArray(data.labels) || !Array.isArray(data.seeds) || data.labels.length < 1 || data.labels.length > MAX_LABELS) throw new Error(`expected {"labels": [...], "seeds": [{"face", "label"}]} with 1 to ${MAX_LABELS} labels`);
     const welded = state.mesh.welded_faces_of(Uint32Array.from(data.seeds.map((s) => s.face >>> 0)));
     const seeds = new Map();
     data.seeds.forEach((s, i) => { if (welded[i] !== 0xffffffff && s.label >= 0 && s.label < data.labels.length) seeds.set(welded[i], s.label); });

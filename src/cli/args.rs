@@ -85,7 +85,9 @@ pub enum Command {
         #[arg(long)]
         timings: bool,
     },
-    /// Train a model on labelled meshes (HKS features, the report's Method 2).
+    /// Train a model on labelled meshes (HKS features, the report's Method 2). Known to label
+    /// new frames worse than `transfer` from the same frames (docs/transfer.md): kept as the
+    /// report's method.
     Train {
         #[arg(long = "mesh", required = true)]
         meshes: Vec<String>,

@@ -8,7 +8,7 @@ pub enum SegmentError {
     DroppedFace { index: usize, face: usize },
     #[error("seed {index} has label {label}, but only {labels} labels are named")]
     NoSuchLabel { index: usize, label: usize, labels: usize },
-    #[error("{0} labels: Lunette segments into 1 to 16 labels")]
+    #[error("{0} labels: Lunette segments into 1 to {max} labels", max = super::MAX_LABELS)]
     LabelCount(usize),
     #[error("no template to transfer from")]
     NoTemplates,

@@ -16,7 +16,9 @@ pub struct Seeds {
     pub seeds: Vec<Seed>,
 }
 
-pub const MAX_LABELS: usize = 16;
+/// The most labels a segmentation takes: the benchmark's human segmentations of other objects
+/// reach 30 segments; a frame's parts are far fewer.
+pub const MAX_LABELS: usize = 64;
 
 impl Seeds {
     pub fn from_json(text: &str) -> Result<Self, SegmentError> {

@@ -102,7 +102,7 @@ fn bad_seeds_get_typed_errors() {
     assert!(matches!(seeds(2, &[(9, 0)]).resolve(&clean), Err(SegmentError::NoSuchFace { face: 9, .. })));
     assert!(matches!(seeds(2, &[(1, 0)]).resolve(&clean), Err(SegmentError::DroppedFace { face: 1, .. })));
     assert!(matches!(seeds(2, &[(0, 5)]).resolve(&clean), Err(SegmentError::NoSuchLabel { label: 5, .. })));
-    assert!(matches!(seeds(17, &[(0, 0)]).resolve(&clean), Err(SegmentError::LabelCount(17))));
+    assert!(matches!(seeds(65, &[(0, 0)]).resolve(&clean), Err(SegmentError::LabelCount(65))));
     assert!(matches!(seeds(2, &[]).resolve(&clean), Err(SegmentError::NoSeeds)));
     assert_eq!(seeds(2, &[(2, 1)]).resolve(&clean).unwrap(), vec![(1, 1)]);
     assert!(Seeds::from_json("{\"labels\": 3}").is_err());
@@ -181,4 +181,21 @@ fn a_piece_no_seed_reaches_takes_the_nearest_labelled_piece() {
     eprintln!("hardware area labelled as the nearest other part: {share:.3}");
     // Without the nearest-piece rule none of it did (0.0): unreached faces took label 0.
     assert!(share >= 0.75, "{share} of the hardware's area took the nearest labelled part's label");
+}
+
+#[test]
+fn twenty_labels_are_segmented() {
+    let s = segmenter(load("41.off", psb_off(41)));
+    // 20 bands along the frame's width, as a human segmentation of a finer object might have.
+    let xs: Vec<f64> = s.graph.centroids.iter().map(|c| c[0]).collect();
+    let (lo, hi) = xs.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let truth: Vec<u32> = xs.iter().map(|&x| (((x - lo) / (hi - lo) * 20.0) as u32).min(19)).collect();
+    let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 3, 1);
+    let labels = s.segment(&seeds, 20, Method::Default).unwrap();
+    let present: std::collections::BTreeSet<u32> = labels.iter().copied().collect();
+    assert_eq!(present.len(), 20);
+    let json = |n: usize| format!(r#"{{"labels": [{}], "seeds": [{{"face": 0, "label": 0}}]}}"#, (0..n).map(|i| format!("\"part{i}\"")).collect::<Vec<_>>().join(","));
+    let faces = vec![Some(0u32); 4];
+    assert!(Seeds::from_json(&json(64)).unwrap().resolve(&faces).is_ok());
+    assert_eq!(Seeds::from_json(&json(65)).unwrap().resolve(&faces).unwrap_err(), SegmentError::LabelCount(65));
 }
