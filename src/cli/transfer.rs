@@ -76,7 +76,7 @@ pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
         let uncertain: f64 = (0..target.areas.len()).filter(|&f| result.confidence[f] < 0.5).map(|f| target.areas[f]).sum::<f64>() / target.areas.iter().sum::<f64>();
         let json = serde_json::json!({
             "rule": rule.name(), "templates": templates.len(), "fusion": "mean of the templates' label distributions",
-            "sources": prepared_sources, "target_spectrum": prepared_target - prepared_sources,
+            "source": prepared_sources, "target_spectrum": prepared_target - prepared_sources,
             "transfer_and_segment": start.elapsed().as_secs_f64() - prepared_target,
             "total": start.elapsed().as_secs_f64(), "seeds": result.seeds.len(), "uncertain_share": uncertain,
         });
