@@ -1,4 +1,4 @@
-use super::SpectralBasis;
+use super::{product, SpectralBasis};
 use nalgebra::DMatrix;
 
 /// Settings of [`functional_map`].
@@ -73,10 +73,10 @@ impl Energy {
 
     /// Half the energy's Hessian applied to C.
     fn apply(&self, c: &DMatrix<f64>) -> DMatrix<f64> {
-        let mut out = c * &self.gram + self.mask.component_mul(c) * self.weights[1];
+        let mut out = product(c, false, &self.gram, false) + self.mask.component_mul(c) * self.weights[1];
         for (s, t) in &self.ops {
-            let residual = c * s - t * c;
-            out += (&residual * s.transpose() - t.transpose() * &residual) * self.weights[2];
+            let residual = product(c, false, s, false) - product(t, false, c, false);
+            out += (product(&residual, false, s, true) - product(t, true, &residual, false)) * self.weights[2];
         }
         out
     }
@@ -109,17 +109,18 @@ fn conjugate_gradients(energy: &Energy, k: usize) -> DMatrix<f64> {
 }
 
 const CG_ITERATIONS: usize = 2000;
-const CG_TOLERANCE: f64 = 1e-8;
+/// Residual reduction at which CG stops: a point map needs the map's shape, not its last digits
+/// (docs/transfer.md: 1e-4 takes a third of the iterations of 1e-8 and labels as well).
+const CG_TOLERANCE: f64 = 1e-4;
 
 /// For each descriptor column d, Φᵀ M diag(d) Φ over the first k functions (k×k).
 fn multiplication_operators(basis: &SpectralBasis, descriptors: &DMatrix<f64>, k: usize) -> Vec<DMatrix<f64>> {
     let phi = basis.first(k);
-    let phi_t = phi.transpose();
     descriptors
         .column_iter()
         .map(|d| {
             let weighted = DMatrix::from_fn(phi.nrows(), k, |r, c| phi[(r, c)] * basis.mass[r] * d[r]);
-            &phi_t * weighted
+            product(&phi, true, &weighted, false)
         })
         .collect()
 }

@@ -4,6 +4,7 @@
 mod functional_map;
 mod label_distribution;
 mod nearest_rows;
+mod product;
 mod spectral_basis;
 mod spectral_point_map;
 mod wks;
@@ -11,6 +12,7 @@ mod wks;
 pub use functional_map::{functional_map, FmapOptions};
 pub use label_distribution::{face_label_distribution, vertex_label_distribution};
 pub use nearest_rows::nearest_rows;
+pub use product::product;
 pub use spectral_basis::SpectralBasis;
-pub use spectral_point_map::{spectral_point_map, PointMapOptions};
+pub use spectral_point_map::{spectral_point_map, strided, PointMapOptions};
 pub use wks::wks;

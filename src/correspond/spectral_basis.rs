@@ -36,6 +36,6 @@ impl SpectralBasis {
     pub fn project(&self, functions: &DMatrix<f64>, k: usize) -> DMatrix<f64> {
         let phi = self.first(k);
         let weighted = DMatrix::from_fn(functions.nrows(), functions.ncols(), |r, c| functions[(r, c)] * self.mass[r]);
-        phi.transpose() * weighted
+        super::product(&phi, true, &weighted, false)
     }
 }

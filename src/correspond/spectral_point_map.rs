@@ -19,19 +19,20 @@ impl Default for PointMapOptions {
     }
 }
 
-/// A point map from `target` to `source` (#Vt source vertex indices): WKS descriptors on a
-/// shared energy range, a functional map from them, then every target vertex sent to the
-/// nearest source sample in the spectral embedding. Also returns the map C.
+/// A point map from `target` to `source` for the target vertices `target_rows` (their source
+/// vertex indices, in order): WKS descriptors on a shared energy range, a functional map from
+/// them, then each of those vertices sent to the nearest source sample in the spectral
+/// embedding. Also returns the map C.
 /// ZoomOut refinement (Melzi et al. 2019) was measured worse on glasses (docs/transfer.md).
-pub fn spectral_point_map(source: &SpectralBasis, target: &SpectralBasis, options: &PointMapOptions) -> (Vec<usize>, DMatrix<f64>) {
+pub fn spectral_point_map(source: &SpectralBasis, target: &SpectralBasis, target_rows: &[usize], options: &PointMapOptions) -> (Vec<usize>, DMatrix<f64>) {
     let range = shared_energy_range(&source.values, &target.values);
-    let d_s = every_nth_column(&wks(source, options.energies, range), options.descriptor_step);
-    let d_t = every_nth_column(&wks(target, options.energies, range), options.descriptor_step);
+    let d_s = wks(source, options.energies, options.descriptor_step, range);
+    let d_t = wks(target, options.energies, options.descriptor_step, range);
     let c = functional_map(source, target, &d_s, &d_t, &options.fmap);
     let source_samples = strided(source.vectors.nrows(), options.samples);
     let (kt, ks) = (c.nrows(), c.ncols());
     let mapped = rows_of(&source.first(ks), &source_samples) * c.transpose();
-    let nearest = nearest_rows(&target.first(kt), &mapped);
+    let nearest = nearest_rows(&rows_of(&target.first(kt), target_rows), &mapped);
     (nearest.into_iter().map(|i| source_samples[i]).collect(), c)
 }
 
@@ -45,16 +46,11 @@ fn shared_energy_range(a: &[f64], b: &[f64]) -> (f64, f64) {
 }
 
 /// Up to `count` indices of 0..n, evenly strided (all of them when n ≤ count).
-fn strided(n: usize, count: usize) -> Vec<usize> {
+pub fn strided(n: usize, count: usize) -> Vec<usize> {
     let step = n.div_ceil(count.max(1)).max(1);
     (0..n).step_by(step).collect()
 }
 
-/// Columns 0, step, 2·step, … of `m`.
-fn every_nth_column(m: &DMatrix<f64>, step: usize) -> DMatrix<f64> {
-    let cols: Vec<usize> = (0..m.ncols()).step_by(step.max(1)).collect();
-    DMatrix::from_fn(m.nrows(), cols.len(), |r, c| m[(r, cols[c])])
-}
 
 /// The rows `rows` of `m`.
 fn rows_of(m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {

@@ -1,5 +1,5 @@
 use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Method, PointIndex, SegmentError, Segmenter, TransferRule};
-use crate::correspond::{face_label_distribution, spectral_point_map, vertex_label_distribution, PointMapOptions};
+use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
 
 /// A labelled frame to carry labels from: its prepared mesh and #F welded-face labels.
@@ -20,6 +20,9 @@ pub struct Transferred {
     /// correction segments from them and the user's own seeds.
     pub seeds: Vec<(usize, u32)>,
 }
+
+/// At most this many target vertices go through the point map.
+const MAPPED_TARGET_VERTICES: usize = 6000;
 
 /// Seeds placed per label from the carried labels, as many as a careful user places.
 const SEEDS_PER_LABEL: usize = 10;
@@ -60,7 +63,13 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
 /// #Ft×K: each target face takes the label distribution of the template vertices its own
 /// vertices map to through the spectra.
 fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
-    let (pull, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &PointMapOptions::default());
+    let positions = &target.mesh.welded.mesh.positions;
+    let rows = strided(positions.len(), MAPPED_TARGET_VERTICES);
+    let (mapped, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &rows, &PointMapOptions::default());
+    // The carried labels only place seeds and weigh confidence, so on a large target the
+    // vertices between the mapped ones borrow the map of the nearest.
+    let tree = PointIndex::new(&rows.iter().map(|&v| positions[v]).collect::<Vec<_>>());
+    let pull: Vec<usize> = positions.iter().map(|&p| mapped[tree.nearest(p)]).collect();
     let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
     face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex)
 }
