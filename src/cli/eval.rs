@@ -1,5 +1,6 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::segment::{area_accuracy, matched_agreement, simulate_seeds, Method, Segmenter};
+use crate::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
+use crate::segment::{Method, Segmenter};
 use crate::spectral::EigsOptions;
 
 pub struct EvalArgs<'a> {

@@ -1,5 +1,7 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::segment::{area_accuracy, transfer_labels, Segmenter, Template, TransferRule};
+use crate::evaluate::area_accuracy;
+use crate::segment::Segmenter;
+use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
 
 pub struct EvalTransferArgs<'a> {

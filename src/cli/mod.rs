@@ -106,7 +106,7 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
 }
 
 fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, io: &mut dyn Io) -> Result<(), String> {
-    let rules: Vec<crate::segment::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
+    let rules: Vec<crate::transfer::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
     eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose }, io)
 }
 

@@ -1,5 +1,7 @@
 use super::{load_mesh_file, read_labels, write_labels, Io};
-use crate::segment::{transfer_labels, Method, Seeds, Segmenter, Template, TrainedModel, TransferRule};
+use crate::learn::TrainedModel;
+use crate::segment::{Method, Seeds, Segmenter};
+use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
 

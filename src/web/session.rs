@@ -1,6 +1,7 @@
 use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, NoFiles};
-use crate::segment::{transfer_labels, Method, Segmenter, Template, TransferRule};
+use crate::segment::{Method, Segmenter};
+use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
 use wasm_bindgen::prelude::*;
 

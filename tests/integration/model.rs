@@ -2,7 +2,9 @@
 
 use lunette::generate::{generate_frame, FrameParams, LabelledMesh};
 use lunette::mesh::{load_mesh, write_off, NoFiles};
-use lunette::segment::{area_accuracy, Segmenter, TrainedModel};
+use lunette::evaluate::area_accuracy;
+use lunette::learn::TrainedModel;
+use lunette::segment::Segmenter;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 

@@ -4,7 +4,8 @@ use crate::common::{load, psb_off, shared};
 use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
-use lunette::segment::{area_accuracy, crease_distance, face_graph, matched_agreement, simulate_seeds, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
+use lunette::segment::{crease_distance, face_graph, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]

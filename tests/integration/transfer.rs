@@ -5,7 +5,9 @@
 use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::segment::{area_accuracy, transfer_labels, Segmenter, Template, TransferRule};
+use lunette::evaluate::area_accuracy;
+use lunette::segment::Segmenter;
+use lunette::transfer::{transfer_labels, Template, TransferRule};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 

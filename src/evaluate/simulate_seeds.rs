@@ -1,4 +1,4 @@
-use super::FaceGraph;
+use crate::segment::FaceGraph;
 use crate::mesh::trimesh::{norm, sub};
 use crate::mesh::TriMesh;
 

@@ -1,7 +1,7 @@
 //! The report's Method 2: an MLP trained once on Heat Kernel Signatures of labelled meshes,
 //! applied to new ones, then the same spatial clean-up as seeded segmentation.
 
-use super::{SegmentError, Segmenter};
+use crate::segment::{SegmentError, Segmenter, MAX_LABELS};
 use crate::features::{hks, hks_times};
 use crate::learn::{Mlp, MlpOptions};
 use nalgebra::DMatrix;
@@ -33,7 +33,7 @@ pub fn model_features(s: &Segmenter) -> DMatrix<f64> {
 impl TrainedModel {
     /// Trains on `examples` (a prepared mesh and its #F welded-face labels) for `labels`.
     pub fn train(examples: &[(&Segmenter, &[u32])], labels: Vec<String>) -> Result<Self, SegmentError> {
-        if labels.is_empty() || labels.len() > super::seeds::MAX_LABELS {
+        if labels.is_empty() || labels.len() > MAX_LABELS {
             return Err(SegmentError::LabelCount(labels.len()));
         }
         let mut rows: Vec<Vec<f64>> = Vec::new();
@@ -82,7 +82,7 @@ impl TrainedModel {
             && m.w2.nrows() == m.w1.ncols()
             && m.w2.ncols() == model.labels.len()
             && m.b2.len() == model.labels.len()
-            && (1..=super::seeds::MAX_LABELS).contains(&model.labels.len());
+            && (1..=MAX_LABELS).contains(&model.labels.len());
         if !consistent {
             return Err(SegmentError::Format(format!("not a {MODEL_FORMAT} version {MODEL_VERSION} file, or its shapes disagree")));
         }

@@ -3,7 +3,7 @@
 
 use crate::mesh::trimesh::{cross, norm, sub};
 use crate::mesh::TriMesh;
-use super::PointIndex;
+use crate::mesh::PointIndex;
 use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector3, Vector6};
 
 /// x ↦ scale·R·x + t, R orthogonal (a reflection when det R = −1).

@@ -1,6 +1,8 @@
-use super::{align, simulate_seeds, Segmenter};
+use super::align;
+use crate::evaluate::simulate_seeds;
+use crate::segment::Segmenter;
 use crate::features::abs_eigenfunctions;
-use super::PointIndex;
+use crate::mesh::PointIndex;
 
 /// How a template seed finds its face on the target.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,4 +1,6 @@
-use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Method, PointIndex, SegmentError, Segmenter, TransferRule};
+use super::{align, carried_seeds, transfer_confidence, transfer_seeds, TransferRule};
+use crate::mesh::PointIndex;
+use crate::segment::{Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
 

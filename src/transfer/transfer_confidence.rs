@@ -1,4 +1,4 @@
-use super::{crease_distance, CreaseSteps, FaceGraph};
+use crate::segment::{crease_distance, CreaseSteps, FaceGraph};
 use nalgebra::DMatrix;
 
 /// #F confidence in [0, 1] of `labels` (#F) given carried label probabilities `p` (#F×K): the

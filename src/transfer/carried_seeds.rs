@@ -1,4 +1,5 @@
-use super::{simulate_seeds, FaceGraph};
+use crate::evaluate::simulate_seeds;
+use crate::segment::FaceGraph;
 use crate::mesh::TriMesh;
 use nalgebra::DMatrix;
 

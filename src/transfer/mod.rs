@@ -1,0 +1,14 @@
+//! Labels carried from labelled templates to a new frame: through the spectra (the default),
+//! or after a rigid alignment; the carried seeds and each face's confidence.
+
+mod align;
+mod carried_seeds;
+mod carry_seeds;
+mod transfer_confidence;
+mod transfer_labels;
+
+pub use align::{align, Similarity};
+pub use carried_seeds::carried_seeds;
+pub use carry_seeds::{transfer_seeds, TransferRule};
+pub use transfer_confidence::transfer_confidence;
+pub use transfer_labels::{transfer_labels, Template, Transferred};
