@@ -65,7 +65,9 @@ function paint() {
   const n = state.mesh.face_count();
   const rgb = new Uint8Array(n * 3);
   for (let f = 0; f < n; f++) {
-    const c = state.result ? colourOf(state.result[f], 0.55) : GREY;
+    // Transferred labels of low confidence are drawn faded, so staff see where to check.
+    const strength = state.uncertain?.[f] ? 0.2 : 0.55;
+    const c = state.result ? colourOf(state.result[f], strength) : GREY;
     rgb.set(c, f * 3);
   }
   for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
@@ -111,6 +113,7 @@ function addLabel() {
   state.labels.push(`part ${state.labels.length + 1}`);
   state.current = state.labels.length - 1;
   state.result = null;
+  state.uncertain = null;
   renderPalette(); renderResult(); paint(); persist();
 }
 
@@ -125,6 +128,7 @@ function removeLabel(i) {
   state.labels.splice(i, 1);
   state.seeds = new Map([...state.seeds].filter(([, l]) => l !== i).map(([f, l]) => [f, l > i ? l - 1 : l]));
   state.result = null;
+  state.uncertain = null;
   renderPalette(); renderResult(); paint(); persist();
 }
 
@@ -180,15 +184,16 @@ function startWorker() {
     if (data.type === 'progress') setProgress(data.stage, data.fraction);
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
     else if (data.type === 'labels') {
-      state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
       renderResult(); paint(); persist(); say('Segmented.');
     } else if (data.type === 'transferred') {
       checkpoint();
       state.labels = data.names;
       state.seeds = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      state.uncertain = data.confidence ? Uint8Array.from(data.confidence, (c) => (c < 0.5 ? 1 : 0)) : null;
       renderPalette(); renderResult(); paint(); persist();
-      say(`Transferred from the template: ${uncertainPercent(data.confidence)} % of the surface is uncertain (confidence below 0.5) — check it and add seeds where it is wrong.`);
+      say(`Transferred from the template: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it and add seeds where it is wrong.`);
     } else if (data.type === 'error') {
       setProgress(null); $('#cancel').hidden = true;
       warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);
@@ -211,6 +216,7 @@ async function show(mesh, source) {
   state.centroids = mesh.centroids();
   state.seeds = new Map();
   state.result = null;
+  state.uncertain = null;
   state.undo = [];
   state.redo = [];
   state.source = source;

@@ -190,6 +190,9 @@ test('a posed copy of the sample is labelled from the saved template', async () 
   const labels = await page.evaluate(() => window.lunette.result());
   const accuracy = labels.filter((l, f) => l === truth[f]).length / truth.length;
   assert.ok(accuracy >= 0.97, `transferred labels match the truth at ${accuracy.toFixed(4)}`);
+  const status = await page.getByRole('status').textContent();
+  const uncertain = Number(/(\d+) % of the surface is uncertain/.exec(status)?.[1]);
+  assert.ok(uncertain >= 0 && uncertain <= 20, `the page says how much is uncertain: ${status}`);
 });
 
 test('opening 41.glb shows its counts', async () => {
