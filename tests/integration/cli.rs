@@ -81,3 +81,34 @@ fn bad_arguments_and_files_fail_with_a_message() {
     assert_eq!(lunette("segment", &mut io), 2);
     assert_eq!(lunette(&format!("segment {DATA}/off/46.off --seeds /nonexistent.json --out x.seg"), &mut io), 1);
 }
+
+#[test]
+fn transfer_from_two_templates_writes_labels_and_confidence() {
+    let mut io = DiskIo::default();
+    let cmd = format!(
+        "transfer --source {DATA}/off/41.off --source-labels {DATA}/semantic/41.lab --source {DATA}/off/42.off --source-labels {DATA}/semantic/42.lab --target {DATA}/off/48.off --out t.seg --confidence-out c.txt --timings"
+    );
+    assert_eq!(lunette(&cmd, &mut io), 0, "{}", io.err);
+    let truth = std::fs::read_to_string(format!("{DATA}/semantic/48.lab")).unwrap();
+    let got = String::from_utf8_lossy(&io.written["t.seg"]).to_string();
+    let confidence: Vec<f64> = String::from_utf8_lossy(&io.written["c.txt"]).lines().map(|l| l.parse().unwrap()).collect();
+    assert_eq!((got.lines().count(), confidence.len()), (truth.lines().count(), truth.lines().count()));
+    assert!(confidence.iter().all(|c| (0.0..=1.0).contains(c)));
+    let same = truth.lines().zip(got.lines()).filter(|(a, b)| a == b).count();
+    assert!(same as f64 / truth.lines().count() as f64 > 0.95, "{same} of {} faces", truth.lines().count());
+    let timings: serde_json::Value = serde_json::from_str(io.err.lines().last().unwrap()).unwrap();
+    assert_eq!((timings["rule"].as_str(), timings["templates"].as_u64()), (Some("fmap"), Some(2)));
+}
+
+#[test]
+fn templates_with_other_label_names_are_refused() {
+    let mut io = DiskIo::default();
+    io.written.insert("a.json".into(), br#"{"labels": ["front", "temple"], "seeds": [{"face": 0, "label": 0}, {"face": 3000, "label": 1}]}"#.to_vec());
+    io.written.insert("b.json".into(), br#"{"labels": ["rim", "arm"], "seeds": [{"face": 0, "label": 0}, {"face": 3000, "label": 1}]}"#.to_vec());
+    let cmd = format!("transfer --source {DATA}/off/46.off --source-seeds a.json --source {DATA}/off/47.off --source-seeds b.json --target {DATA}/off/48.off --out t.seg");
+    assert_eq!(lunette(&cmd, &mut io), 1);
+    assert!(io.err.contains("name their labels differently"), "{}", io.err);
+    let cmd = format!("transfer --source {DATA}/off/46.off --target {DATA}/off/48.off --out t.seg");
+    assert_eq!(lunette(&cmd, &mut io), 1);
+    assert!(io.err.contains("--source-labels or --source-seeds"), "{}", io.err);
+}
