@@ -81,6 +81,7 @@ pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
             "source": prepared_sources, "target_spectrum": prepared_target - prepared_sources,
             "transfer_and_segment": start.elapsed().as_secs_f64() - prepared_target,
             "total": start.elapsed().as_secs_f64(), "seeds": result.seeds.len(), "uncertain_share": uncertain,
+            "stages": result.timings,
         });
         io.stderr(&format!("{json}\n"));
     }

@@ -11,4 +11,4 @@ pub use align::{align, Similarity};
 pub use carried_seeds::carried_seeds;
 pub use carry_seeds::{transfer_seeds, TransferRule};
 pub use transfer_confidence::transfer_confidence;
-pub use transfer_labels::{transfer_labels, Template, Transferred};
+pub use transfer_labels::{transfer_labels, Template, TransferTimings, Transferred};

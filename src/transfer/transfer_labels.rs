@@ -3,6 +3,7 @@ use crate::mesh::PointIndex;
 use crate::segment::{Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
+use web_time::Instant;
 
 /// A labelled frame to carry labels from: its prepared mesh and #F welded-face labels.
 #[derive(Clone, Copy)]
@@ -21,6 +22,17 @@ pub struct Transferred {
     /// The seeds (face, label) the labels were segmented from (none for `copy`): a user's
     /// correction segments from them and the user's own seeds.
     pub seeds: Vec<(usize, u32)>,
+    /// Seconds spent carrying the labels (correspondence or alignment), placing seeds and
+    /// segmenting, and computing confidence.
+    pub timings: TransferTimings,
+}
+
+/// Seconds per stage of [`transfer_labels`].
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct TransferTimings {
+    pub carry: f64,
+    pub segment: f64,
+    pub confidence: f64,
 }
 
 /// At most this many target vertices go through the point map.
@@ -36,6 +48,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     if templates.is_empty() {
         return Err(SegmentError::NoTemplates);
     }
+    let start = Instant::now();
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for t in templates {
         p += match rule {
@@ -44,6 +57,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         };
     }
     p /= templates.len() as f64;
+    let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {
         TransferRule::Nearest | TransferRule::Eigen => {
             let mut seeds = Vec::new();
@@ -58,8 +72,10 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             (target.segment(&seeds, classes, Method::Default)?, seeds)
         }
     };
+    let segment = start.elapsed().as_secs_f64() - carry;
     let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &p, &labels);
-    Ok(Transferred { labels, confidence, seeds })
+    let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
+    Ok(Transferred { labels, confidence, seeds, timings })
 }
 
 /// #Ft×K: each target face takes the label distribution of the template vertices its own
