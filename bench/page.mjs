@@ -8,9 +8,9 @@ import { openPage, root } from '../tests/e2e/harness.mjs';
 const out = path.join(root, 'bench/out');
 const mesh = path.join(out, 'frame-380.glb');
 if (!fs.existsSync(mesh)) spawnSync(path.join(root, 'target/release/lunette'), ['generate', '--resolution', '380', '--out', mesh], { stdio: 'inherit' });
-const session = await openPage();
+const browser = await openPage();
 try {
-  const { page } = session;
+  const { page } = browser;
   await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 60000 });
   const opened = Date.now();
   await page.locator('#file').setInputFiles(mesh);
@@ -27,5 +27,5 @@ try {
   fs.appendFileSync(path.join(out, 'segment.md'), lines.join('\n') + '\n');
   console.log(lines.join('\n'));
 } finally {
-  await session.close();
+  await browser.close();
 }

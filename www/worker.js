@@ -4,7 +4,7 @@
 // out-of-memory test). Messages out: progress, ready, labels, transferred, error.
 import init, { SegmentSession, exhaust_memory } from './pkg/lunette.js';
 
-let session = null;
+let prepared = null;
 
 function prepare(source) {
   return source.type === 'open'
@@ -21,25 +21,25 @@ self.onmessage = async ({ data }) => {
   await ready;
   try {
     if (data.type === 'open' || data.type === 'sample') {
-      session?.free();
-      session = null;
+      prepared?.free();
+      prepared = null;
       progress('spectrum', 0);
-      session = prepare(data);
-      postMessage({ type: 'ready', areas: session.areas() });
+      prepared = prepare(data);
+      postMessage({ type: 'ready', areas: prepared.areas() });
     } else if (data.type === 'transfer') {
-      if (!session) throw new Error('the mesh is still being prepared');
+      if (!prepared) throw new Error('the mesh is still being prepared');
       progress('template', 0);
       const template = prepare(data.template.source);
       progress('transfer', 0.5);
-      const out = session.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
+      const out = prepared.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
       template.free();
       postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
     } else if (data.type === 'exhaust-memory') {
       exhaust_memory();
     } else if (data.type === 'segment') {
-      if (!session) throw new Error('the mesh is still being prepared');
+      if (!prepared) throw new Error('the mesh is still being prepared');
       progress('labelling', 0.5);
-      const labels = session.segment(Uint32Array.from(data.faces), Uint32Array.from(data.labels), data.classes, data.method);
+      const labels = prepared.segment(Uint32Array.from(data.faces), Uint32Array.from(data.labels), data.classes, data.method);
       postMessage({ type: 'labels', labels, id: data.id });
     }
   } catch (error) {

@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::area_accuracy;
+use crate::evaluate::{area_accuracy, class_iou};
 use crate::segment::Segmenter;
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
@@ -108,25 +108,6 @@ fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: Transfer
     let wrong = wrong_faces.fold((0.0, 0.0), |(all, low), f| (all + areas[f], low + if got.confidence[f] < 0.5 { areas[f] } else { 0.0 }));
     let uncertain = (0..areas.len()).filter(|&f| got.confidence[f] < 0.5).map(|f| areas[f]).sum::<f64>() / areas.iter().sum::<f64>();
     Ok(Score { accuracy: area_accuracy(&got.labels, &target.truth, areas), iou: class_iou(&got.labels, &target.truth, areas, classes), wrong, uncertain })
-}
-
-/// Per class, intersection over union by area (None where the class is in neither labelling).
-pub fn class_iou(labels: &[u32], truth: &[u32], areas: &[f64], classes: usize) -> Vec<Option<f64>> {
-    (0..classes as u32)
-        .map(|c| {
-            let (mut inter, mut union) = (0.0, 0.0);
-            for f in 0..labels.len() {
-                let (a, b) = (labels[f] == c, truth[f] == c);
-                if a && b {
-                    inter += areas[f];
-                }
-                if a || b {
-                    union += areas[f];
-                }
-            }
-            (union > 0.0).then(|| inter / union)
-        })
-        .collect()
 }
 
 #[derive(Default)]

@@ -1,6 +1,7 @@
 //! From seeds to labelled faces: seeds, the face graph, crease distances and cores, random
 //! walks, the graph cut, clean-up, and the cached pipeline (`Segmenter`).
 
+mod argmax;
 mod border_band;
 mod cleanup;
 mod crease_distance;
@@ -15,6 +16,7 @@ mod random_walk;
 mod seeds;
 mod unreached;
 
+pub use argmax::argmax;
 pub use border_band::outside_border_band;
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};

@@ -1,4 +1,4 @@
-use super::{core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
@@ -179,11 +179,4 @@ fn confident_cores(p: &DMatrix<f64>, classes: usize, fraction: f64) -> Vec<(usiz
         out.extend(faces.into_iter().map(|(f, _)| (f, label)));
     }
     out
-}
-
-/// The most probable label of each row.
-fn argmax(p: &DMatrix<f64>) -> Vec<u32> {
-    p.row_iter()
-        .map(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a))).unwrap_or(0) as u32)
-        .collect()
 }

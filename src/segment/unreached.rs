@@ -6,8 +6,7 @@ use nalgebra::DMatrix;
 /// (`centroids`: #F×3), so that no piece takes a label by accident. Returns how many faces
 /// were labelled that way.
 pub fn label_unreached(p: &mut DMatrix<f64>, centroids: &[[f64; 3]]) -> usize {
-    let reached: Vec<usize> = (0..p.nrows()).filter(|&f| p.row(f).sum() > UNREACHED).collect();
-    let unreached: Vec<usize> = (0..p.nrows()).filter(|&f| p.row(f).sum() <= UNREACHED).collect();
+    let (reached, unreached): (Vec<usize>, Vec<usize>) = (0..p.nrows()).partition(|&f| p.row(f).sum() > UNREACHED);
     if reached.is_empty() || unreached.is_empty() {
         return 0;
     }

@@ -1,4 +1,4 @@
-use super::align;
+use super::Similarity;
 use crate::evaluate::simulate_seeds;
 use crate::segment::Segmenter;
 use crate::features::abs_eigenfunctions;
@@ -36,22 +36,16 @@ impl TransferRule {
 impl std::str::FromStr for TransferRule {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "nearest" => Ok(TransferRule::Nearest),
-            "eigen" => Ok(TransferRule::Eigen),
-            "copy" => Ok(TransferRule::Copy),
-            "fmap" => Ok(TransferRule::Fmap),
-            _ => Err(format!("unknown transfer rule '{s}' (fmap, copy, nearest, eigen)")),
-        }
+        TransferRule::ALL.into_iter().find(|r| r.name() == s).ok_or_else(|| format!("unknown transfer rule '{s}' (fmap, copy, nearest, eigen)"))
     }
 }
 
 /// Seeds for `target` (welded face, label) from a labelled `template` (`labels`: #F of the
-/// template's welded faces): the target is aligned onto the template, seeds are placed on the
-/// template as a careful user would (10 per label, 3 on borders) and carried across.
-/// Returns the seeds and the alignment's relative residual.
-pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, rule: TransferRule) -> (Vec<(usize, u32)>, f64) {
-    let (sim, residual) = align(&template.mesh.welded.mesh, &target.mesh.welded.mesh);
+/// template's welded faces), given `alignment` (the similarity bringing the target onto the
+/// template and its relative residual, from `align`): seeds are placed on the template as a
+/// careful user would (10 per label, 3 on borders) and carried across.
+pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, alignment: (Similarity, f64), rule: TransferRule) -> Vec<(usize, u32)> {
+    let (sim, residual) = alignment;
     let moved: Vec<[f64; 3]> = target.mesh.welded.mesh.centroids().into_iter().map(|c| sim.apply(c)).collect();
     let tree = PointIndex::new(&moved);
     let template_seeds = simulate_seeds(&template.mesh.welded.mesh, &template.graph, labels, 10, 3);
@@ -76,7 +70,7 @@ pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, 
         })
         .collect();
     let margin = UNCERTAINTY_MARGIN * residual * rms_radius(&centroids);
-    (keep_unambiguous(mapped, &moved, &centroids, labels, margin), residual)
+    keep_unambiguous(mapped, &moved, &centroids, labels, margin)
 }
 
 /// How many alignment residuals a carried seed must stay clear of the template's borders.

@@ -1,6 +1,6 @@
-use super::{align, carried_seeds, transfer_confidence, transfer_seeds, TransferRule};
+use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::PointIndex;
-use crate::segment::{Method, SegmentError, Segmenter};
+use crate::segment::{argmax, Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
 use web_time::Instant;
@@ -50,22 +50,23 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     }
     let start = Instant::now();
     let mut p = DMatrix::zeros(target.areas.len(), classes);
+    let mut carried = Vec::new();
     for t in templates {
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target),
-            _ => aligned_distribution(t, classes, target),
+            _ => {
+                let alignment = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
+                if rule != TransferRule::Copy {
+                    carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule));
+                }
+                aligned_distribution(t, classes, target, &alignment.0)
+            }
         };
     }
     p /= templates.len() as f64;
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {
-        TransferRule::Nearest | TransferRule::Eigen => {
-            let mut seeds = Vec::new();
-            for t in templates {
-                seeds.extend(transfer_seeds(t.segmenter, t.labels, target, rule).0);
-            }
-            (target.segment_carried(&seeds, classes)?, seeds)
-        }
+        TransferRule::Nearest | TransferRule::Eigen => (target.segment_carried(&carried, classes)?, carried),
         TransferRule::Copy => (argmax(&p), Vec::new()),
         TransferRule::Fmap => {
             let seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
@@ -92,20 +93,13 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> DM
     face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex)
 }
 
-/// #Ft×K one-hot: the label of the template face nearest each target face after aligning the
-/// target onto the template (principal axes with a sign search, then ICP).
-fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
-    let (sim, _) = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
+/// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
+/// `align`: principal axes with a sign search, then ICP) has brought the target onto it.
+fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &Similarity) -> DMatrix<f64> {
     let tree = PointIndex::new(&t.segmenter.mesh.welded.mesh.centroids());
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
         p[(f, t.labels[tree.nearest(sim.apply(c))] as usize)] = 1.0;
     }
     p
-}
-
-fn argmax(p: &DMatrix<f64>) -> Vec<u32> {
-    p.row_iter()
-        .map(|row| (0..row.len()).max_by(|&a, &b| row[a].total_cmp(&row[b]).then(b.cmp(&a))).unwrap_or(0) as u32)
-        .collect()
 }

@@ -9,13 +9,13 @@ import { openPage, root, shared } from './harness.mjs';
 const require = createRequire(import.meta.url);
 const core = require(path.join(root, 'www/pkg-node/lunette.js'));
 
-let session;
+let browser;
 before(async () => {
-  session = await openPage();
+  browser = await openPage();
 });
-after(async () => session?.close());
+after(async () => browser?.close());
 
-const stat = (name) => session.page.locator(`[data-stat="${name}"]`);
+const stat = (name) => browser.page.locator(`[data-stat="${name}"]`);
 /** Decodes the RGBA pixels of a PNG screenshot (8-bit RGBA or RGB, non-interlaced). */
 function decodePng(buffer) {
   const zlib = require('node:zlib');
@@ -57,15 +57,15 @@ const number = async (name) => Number((await stat(name).textContent()).replace(/
 
 test('the sample frame is loaded and its counts are shown', async () => {
   const expected = core.sample_frame(120).summary();
-  await session.page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
+  await browser.page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
   assert.equal(await number('faces'), expected.faces);
   assert.equal(await number('vertices'), expected.vertices);
   assert.equal(await number('components'), 1);
 });
 
 test('the sample frame is drawn: the canvas shows its silhouette', async () => {
-  await session.page.waitForTimeout(500);
-  const png = await session.page.locator('#view').screenshot();
+  await browser.page.waitForTimeout(500);
+  const png = await browser.page.locator('#view').screenshot();
   const { width, height, pixels } = decodePng(png);
   const background = pixels.slice(0, 3);
   let differing = 0;
@@ -78,7 +78,7 @@ test('the sample frame is drawn: the canvas shows its silhouette', async () => {
 });
 
 test('clicking faces of each part, then Segment, labels the sample like its truth', async () => {
-  const { page } = session;
+  const { page } = browser;
   const sample = core.sample_frame(120);
   const truth = sample.truth();
   const [p, ix] = [sample.positions(), sample.indices()];
@@ -124,7 +124,7 @@ test('clicking faces of each part, then Segment, labels the sample like its trut
 });
 
 test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoes', async () => {
-  const { page } = session;
+  const { page } = browser;
   const count = () => page.evaluate(() => window.lunette.seeds().length);
   const before = await count();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
@@ -150,8 +150,8 @@ test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoe
 });
 
 test('Export glTF writes a GLB with one named material per label', async () => {
-  const download = session.page.waitForEvent('download');
-  await session.page.getByRole('button', { name: 'Export glTF' }).click();
+  const download = browser.page.waitForEvent('download');
+  await browser.page.getByRole('button', { name: 'Export glTF' }).click();
   const bytes = (await import('node:fs')).readFileSync(await (await download).path());
   const json = JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString('utf8'));
   assert.deepEqual(json.materials.map((m) => m.name), ['tenon', 'circle', 'bridge']);
@@ -162,7 +162,7 @@ test('Export glTF writes a GLB with one named material per label', async () => {
 });
 
 test('reloading the page restores the seeds', async () => {
-  const { page } = session;
+  const { page } = browser;
   const before = await page.evaluate(() => window.lunette.seeds());
   assert.ok(before.length > 10);
   page.once('dialog', (d) => d.accept());
@@ -173,7 +173,7 @@ test('reloading the page restores the seeds', async () => {
 });
 
 test('a posed copy of the sample is labelled from the saved template', async () => {
-  const { page } = session;
+  const { page } = browser;
   await page.getByRole('button', { name: 'Save as template' }).click();
   await page.getByRole('status').filter({ hasText: 'as the template' }).waitFor();
   // The sample at another resolution, turned, mirrored and scaled, written as OFF.
@@ -196,33 +196,33 @@ test('a posed copy of the sample is labelled from the saved template', async () 
 });
 
 test('opening 41.glb shows its counts', async () => {
-  await session.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
-  await session.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();
+  await browser.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
+  await browser.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();
   assert.equal(await number('faces'), 14028);
   assert.equal(await number('vertices'), 7016);
 });
 
 test('a .gltf opened with its two buffers loads', async () => {
   const dir = path.join(shared, 'psb-glasses/gltf');
-  await session.page.locator('#file').setInputFiles(['43.gltf', 'gltf_buffer_0.bin', 'gltf_buffer_1.bin'].map((f) => path.join(dir, f)));
-  await session.page.getByRole('status').filter({ hasText: 'Opened 43.gltf' }).waitFor();
+  await browser.page.locator('#file').setInputFiles(['43.gltf', 'gltf_buffer_0.bin', 'gltf_buffer_1.bin'].map((f) => path.join(dir, f)));
+  await browser.page.getByRole('status').filter({ hasText: 'Opened 43.gltf' }).waitFor();
   assert.equal(await number('faces'), 6824);
 });
 
 test('a broken file shows an error and keeps the mesh on screen', async () => {
   const before = await number('faces');
-  await session.page.locator('#file').setInputFiles({ name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('glTF\x02\0\0\0garbage') });
-  const alert = session.page.getByRole('alert');
+  await browser.page.locator('#file').setInputFiles({ name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('glTF\x02\0\0\0garbage') });
+  const alert = browser.page.getByRole('alert');
   await alert.waitFor();
   assert.match(await alert.textContent(), /broken\.glb/);
   assert.equal(await number('faces'), before);
-  await session.page.locator('#file').setInputFiles({ name: 'empty.off', mimeType: 'text/plain', buffer: Buffer.alloc(0) });
-  await session.page.getByRole('alert').filter({ hasText: 'empty' }).waitFor();
+  await browser.page.locator('#file').setInputFiles({ name: 'empty.off', mimeType: 'text/plain', buffer: Buffer.alloc(0) });
+  await browser.page.getByRole('alert').filter({ hasText: 'empty' }).waitFor();
   assert.equal(await number('faces'), before);
 });
 
 test('a worker that runs out of memory is reported and replaced; seeds survive, Segment works', async () => {
-  const { page } = session;
+  const { page } = browser;
   const faces = await number('faces');
   for (let k = 0; k < 12; k++) {
     await page.keyboard.press(String(1 + (k % 2)));
@@ -248,7 +248,7 @@ test('a worker that runs out of memory is reported and replaced; seeds survive, 
 });
 
 test('no request left the page origin and nothing threw', async () => {
-  const foreign = session.requests.filter((u) => !u.startsWith(session.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
+  const foreign = browser.requests.filter((u) => !u.startsWith(browser.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
-  assert.deepEqual(session.errors, [], session.errors.join('\n'));
+  assert.deepEqual(browser.errors, [], browser.errors.join('\n'));
 });
