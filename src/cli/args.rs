@@ -135,6 +135,10 @@ pub enum Command {
         /// One JSON line per transfer on stderr.
         #[arg(long)]
         verbose: bool,
+        /// Then N clicks of a simulated user, each in the largest wrong region, segmenting
+        /// again from the clicks and the carried seeds (as the page's Segment after a transfer).
+        #[arg(long, default_value_t = 0)]
+        corrections: usize,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

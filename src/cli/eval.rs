@@ -33,7 +33,7 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
             (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}", args.dir))
         };
         let mesh = load_mesh_file(&mesh_path, io)?;
-        let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
+        let segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
         segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));
         let truths = segs.iter().map(|seg| read_labels(&segmenter, &format!("{seg_dir}/{seg}"), io)).collect::<Result<Vec<_>, _>>()?;

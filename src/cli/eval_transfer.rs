@@ -1,6 +1,6 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, class_iou};
-use crate::segment::Segmenter;
+use crate::evaluate::{area_accuracy, class_iou, simulate_correction};
+use crate::segment::{Method, Segmenter};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
 
@@ -10,6 +10,8 @@ pub struct EvalTransferArgs<'a> {
     pub truth: &'a str,
     pub rules: &'a [TransferRule],
     pub verbose: bool,
+    /// Clicks of a simulated user correcting each transferred result (0: none).
+    pub corrections: usize,
 }
 
 /// A model of the folder: its prepared mesh and its truth (#F welded faces).
@@ -40,14 +42,14 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
         let mut all = Scores::default();
         for target in &models {
             for source in models.iter().filter(|m| m.id != target.id) {
-                let score = score_pair(&[source], target, classes, rule)?;
+                let score = score_pair(&[source], target, classes, rule, args.corrections)?;
                 if args.verbose {
                     io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": source.id, "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
                 }
                 single.push(score);
             }
             let others: Vec<&Model> = models.iter().filter(|m| m.id != target.id).collect();
-            let score = score_pair(&others, target, classes, rule)?;
+            let score = score_pair(&others, target, classes, rule, args.corrections)?;
             if args.verbose {
                 io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": "all others", "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
             }
@@ -83,7 +85,7 @@ fn load_models(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<Vec<Model>, S
             (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}/truth.seg", args.dir))
         };
         let mesh = load_mesh_file(&mesh_path, io)?;
-        let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{id}: {e}"))?;
+        let segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let truth = read_labels(&segmenter, &truth_path, io)?;
         models.push(Model { id, segmenter, truth });
     }
@@ -100,9 +102,16 @@ struct Score {
     uncertain: f64,
 }
 
-fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: TransferRule) -> Result<Score, String> {
+fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: TransferRule, corrections: usize) -> Result<Score, String> {
     let templates: Vec<Template> = sources.iter().map(|m| Template { segmenter: &m.segmenter, labels: &m.truth }).collect();
-    let got = transfer_labels(&templates, classes, &target.segmenter, rule).map_err(|e| format!("{}: {e}", target.id))?;
+    let mut got = transfer_labels(&templates, classes, &target.segmenter, rule).map_err(|e| format!("{}: {e}", target.id))?;
+    let s = &target.segmenter;
+    let mut clicks = Vec::new();
+    for _ in 0..corrections {
+        let Some(click) = simulate_correction(&s.graph, &s.areas, &got.labels, &target.truth) else { break };
+        clicks.push(click);
+        got.labels = s.segment_corrected(&clicks, &got.seeds, classes, Method::Default).map_err(|e| format!("{}: {e}", target.id))?;
+    }
     let areas = &target.segmenter.areas;
     let wrong_faces = (0..areas.len()).filter(|&f| got.labels[f] != target.truth[f]);
     let wrong = wrong_faces.fold((0.0, 0.0), |(all, low), f| (all + areas[f], low + if got.confidence[f] < 0.5 { areas[f] } else { 0.0 }));

@@ -39,7 +39,7 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
         Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
-        Command::EvalTransfer { dir, truth, rules, verbose } => eval_transfer_command(&dir, &truth, &rules, verbose, io),
+        Command::EvalTransfer { dir, truth, rules, verbose, corrections } => eval_transfer_command(&dir, &truth, &rules, verbose, corrections, io),
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
@@ -105,9 +105,9 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
     eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
 }
 
-fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, io: &mut dyn Io) -> Result<(), String> {
+fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, corrections: usize, io: &mut dyn Io) -> Result<(), String> {
     let rules: Vec<crate::transfer::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
-    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose }, io)
+    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose, corrections }, io)
 }
 
 /// Labels per welded face from a `.seg` file (one label per input face).

@@ -12,13 +12,18 @@ pub fn run(mesh: &str, seeds: &str, method: &str, out: &str, timings: bool, io: 
     let loaded = load_mesh_file(mesh, io)?;
     let resolved = seeds.resolve(&loaded.welded.clean_face).map_err(|e| e.to_string())?;
     let read = start.elapsed().as_secs_f64();
-    let segmenter = Segmenter::new(loaded, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{mesh}: {e}"))?;
-    let prepared = start.elapsed().as_secs_f64();
+    let segmenter = Segmenter::new(loaded, &EigsOptions::default());
+    let graph = start.elapsed().as_secs_f64();
+    if method == Method::Report {
+        segmenter.spectrum().map_err(|e| format!("{mesh}: {e}"))?;
+    }
+    let spectrum = start.elapsed().as_secs_f64();
     let labels = segmenter.segment(&resolved, seeds.labels.len(), method).map_err(|e| e.to_string())?;
     let labelled = start.elapsed().as_secs_f64();
     write_labels(&segmenter, &labels, out, io)?;
     if timings {
-        let json = serde_json::json!({"read": read, "spectrum": prepared - read, "segment": labelled - prepared, "total": start.elapsed().as_secs_f64()});
+        // The default method never reads the spectrum: its stage is 0 unless `--method report`.
+        let json = serde_json::json!({"read": read, "graph": graph - read, "spectrum": spectrum - graph, "segment": labelled - spectrum, "write": start.elapsed().as_secs_f64() - labelled, "total": start.elapsed().as_secs_f64()});
         io.stderr(&format!("{json}\n"));
     }
     Ok(())

@@ -7,7 +7,7 @@ use web_time::Instant;
 
 fn prepare(path: &str, io: &mut dyn Io) -> Result<Segmenter, String> {
     let mesh = load_mesh_file(path, io)?;
-    Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{path}: {e}"))
+    Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{path}: {e}"))
 }
 
 /// Where a template's labels come from.

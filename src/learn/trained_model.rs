@@ -26,8 +26,9 @@ pub struct TrainedModel {
 
 /// The per-face features a model sees: HKS at `HKS_TIMES` times over the mesh's own time range
 /// (so that scale does not matter). #F×HKS_TIMES.
-pub fn model_features(s: &Segmenter) -> DMatrix<f64> {
-    hks(&s.mesh.welded.mesh, &s.eigen, &hks_times(&s.eigen, HKS_TIMES))
+pub fn model_features(s: &Segmenter) -> Result<DMatrix<f64>, SegmentError> {
+    let eigen = s.spectrum()?;
+    Ok(hks(&s.mesh.welded.mesh, eigen, &hks_times(eigen, HKS_TIMES)))
 }
 
 impl TrainedModel {
@@ -39,7 +40,7 @@ impl TrainedModel {
         let mut rows: Vec<Vec<f64>> = Vec::new();
         let mut y = Vec::new();
         for (s, truth) in examples {
-            let features = model_features(s);
+            let features = model_features(s)?;
             for label in 0..labels.len() as u32 {
                 let faces: Vec<usize> = (0..truth.len()).filter(|&f| truth[f] == label).collect();
                 let stride = faces.len().div_ceil(FACES_PER_LABEL).max(1);
@@ -60,7 +61,7 @@ impl TrainedModel {
 
     /// Labels (#F welded faces) of a new mesh.
     pub fn apply(&self, s: &Segmenter) -> Result<Vec<u32>, SegmentError> {
-        let p = self.mlp.predict(&model_features(s));
+        let p = self.mlp.predict(&model_features(s)?);
         s.walk_from_cores(&p, &[], self.labels.len())
     }
 

@@ -18,6 +18,10 @@ pub enum SegmentError {
     Format(String),
     #[error("unknown method '{0}' (default, crease-walk, report, random-walk)")]
     UnknownMethod(String),
+    #[error("a spectrum of {rows}×{cols} vectors and {values} values does not fit this mesh of {vertices} vertices")]
+    SpectrumShape { rows: usize, cols: usize, values: usize, vertices: usize },
+    #[error("this mesh already has its spectrum")]
+    SpectrumSet,
     #[error(transparent)]
     Spectral(#[from] crate::spectral::SpectralError),
     #[error("the face graph could not be factorised ({0})")]

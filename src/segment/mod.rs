@@ -15,6 +15,7 @@ mod pipeline;
 mod random_walk;
 mod seeds;
 mod unreached;
+mod user_seeds_first;
 
 pub use argmax::argmax;
 pub use border_band::outside_border_band;
@@ -29,3 +30,4 @@ pub use pipeline::Segmenter;
 pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds, MAX_LABELS};
 pub use unreached::label_unreached;
+pub use user_seeds_first::{user_seeds_first, USER_SEED_RADIUS};

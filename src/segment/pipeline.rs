@@ -1,6 +1,6 @@
 use super::{argmax, core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
-use super::{CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
+use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
 use crate::mesh::LoadedMesh;
@@ -29,11 +29,13 @@ fn report_mlp() -> MlpOptions {
     MlpOptions { weight_decay: 0.01, standardise: false, ..MlpOptions::default() }
 }
 
-/// A mesh ready to segment: its spectrum, face graphs and features are computed once and
-/// reused by every segmentation (adding a seed and segmenting again is fast).
+/// A mesh ready to segment: its face graphs, spectrum and features are computed once, when a
+/// method first needs them, and reused by every segmentation (adding a seed and segmenting
+/// again is fast). The default method never needs the spectrum.
 pub struct Segmenter {
     pub mesh: LoadedMesh,
-    pub eigen: Eigen,
+    eigen: OnceCell<Eigen>,
+    options: EigsOptions,
     /// The crease-aware face graph the default method walks on.
     pub graph: FaceGraph,
     pub areas: Vec<f64>,
@@ -46,17 +48,58 @@ pub struct Segmenter {
 }
 
 impl Segmenter {
-    /// Computes the spectrum (k = `options.k`) and the face graph of `mesh`.
-    pub fn new(mesh: LoadedMesh, options: &EigsOptions, progress: &mut dyn FnMut(Progress) -> bool) -> Result<Self, SegmentError> {
-        let (eigen, _) = spectrum(&mesh, options, progress)?;
+    /// The face graph of `mesh`; its spectrum (k = `options.k`) waits until a method needs it.
+    pub fn new(mesh: LoadedMesh, options: &EigsOptions) -> Self {
         let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
-        Ok(Segmenter { mesh, eigen, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new(), basis: OnceCell::new() })
+        let options = *options;
+        Segmenter { mesh, eigen: OnceCell::new(), options, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new(), basis: OnceCell::new() }
+    }
+
+    /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
+    pub fn with_spectrum(mesh: LoadedMesh, options: &EigsOptions, progress: &mut dyn FnMut(Progress) -> bool) -> Result<Self, SegmentError> {
+        let segmenter = Self::new(mesh, options);
+        segmenter.spectrum_with(progress)?;
+        Ok(segmenter)
+    }
+
+    /// The spectrum: k eigenvalues and #V×k eigenvectors, computed on first use.
+    pub fn spectrum(&self) -> Result<&Eigen, SegmentError> {
+        self.spectrum_with(&mut |_| true)
+    }
+
+    /// As [`Segmenter::spectrum`], reporting to `progress` if it has to be computed (`progress`
+    /// returning false cancels).
+    pub fn spectrum_with(&self, progress: &mut dyn FnMut(Progress) -> bool) -> Result<&Eigen, SegmentError> {
+        if let Some(eigen) = self.eigen.get() {
+            return Ok(eigen);
+        }
+        let (eigen, _) = spectrum(&self.mesh, &self.options, progress)?;
+        Ok(self.eigen.get_or_init(|| eigen))
+    }
+
+    /// Whether the spectrum is computed (or was given).
+    pub fn has_spectrum(&self) -> bool {
+        self.eigen.get().is_some()
+    }
+
+    /// Gives the spectrum computed elsewhere (a cache, another worker): `values` k ascending,
+    /// `vectors` #V×k. Refused if its shape does not fit this mesh or a spectrum is already set.
+    pub fn set_spectrum(&self, eigen: Eigen) -> Result<(), SegmentError> {
+        let vertices = self.mesh.welded.mesh.vertex_count();
+        if eigen.vectors.nrows() != vertices || eigen.vectors.ncols() != eigen.values.len() || eigen.values.is_empty() {
+            return Err(SegmentError::SpectrumShape { rows: eigen.vectors.nrows(), cols: eigen.vectors.ncols(), values: eigen.values.len(), vertices });
+        }
+        self.eigen.set(eigen).map_err(|_| SegmentError::SpectrumSet)
     }
 
     /// The report's features, #F×k.
-    pub fn abs_features(&self) -> &DMatrix<f64> {
-        self.abs_features.get_or_init(|| abs_eigenfunctions(&self.mesh.welded.mesh, &self.eigen))
+    pub fn abs_features(&self) -> Result<&DMatrix<f64>, SegmentError> {
+        if let Some(f) = self.abs_features.get() {
+            return Ok(f);
+        }
+        let features = abs_eigenfunctions(&self.mesh.welded.mesh, self.spectrum()?);
+        Ok(self.abs_features.get_or_init(|| features))
     }
 
     /// `graph` as Dijkstra steps of plain surface length.
@@ -65,8 +108,12 @@ impl Segmenter {
     }
 
     /// The spectrum at unit area, as correspondence uses it.
-    pub fn basis(&self) -> &SpectralBasis {
-        self.basis.get_or_init(|| SpectralBasis::new(&self.mesh.welded.mesh, &self.eigen))
+    pub fn basis(&self) -> Result<&SpectralBasis, SegmentError> {
+        if let Some(b) = self.basis.get() {
+            return Ok(b);
+        }
+        let basis = SpectralBasis::new(&self.mesh.welded.mesh, self.spectrum()?);
+        Ok(self.basis.get_or_init(|| basis))
     }
 
     /// Labels (#F welded faces) from seeds carried over from a template (`transfer_seeds`):
@@ -77,6 +124,15 @@ impl Segmenter {
     /// 0.9019; docs/transfer.md).
     pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
+    }
+
+    /// Labels (#F welded faces) for a transferred result the user corrected: the default method
+    /// from the user's seeds and the `carried` ones, less the carried seeds a user seed of
+    /// another label overrules (`user_seeds_first`, within `USER_SEED_RADIUS` × √area).
+    pub fn segment_corrected(&self, user: &[(usize, u32)], carried: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
+        let radius = USER_SEED_RADIUS * self.areas.iter().sum::<f64>().sqrt();
+        let seeds = user_seeds_first(user, carried, &self.graph.centroids, radius);
+        self.segment(&seeds, classes, method)
     }
 
     /// Labels (#F welded faces) from `seeds` (welded face, label) over `classes` labels.
@@ -97,7 +153,7 @@ impl Segmenter {
 
     fn segment_by(&self, seeds: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
         let labels = match method {
-            Method::Report => argmax(&self.classify(self.abs_features(), seeds, classes)),
+            Method::Report => argmax(&self.classify(self.abs_features()?, seeds, classes)),
             Method::RandomWalk => {
                 let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, LAI_CONVEX_FACTOR));
                 argmax(&random_walk(graph, seeds, classes)?)

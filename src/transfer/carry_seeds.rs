@@ -1,6 +1,6 @@
 use super::Similarity;
 use crate::evaluate::simulate_seeds;
-use crate::segment::Segmenter;
+use crate::segment::{SegmentError, Segmenter};
 use crate::features::abs_eigenfunctions;
 use crate::mesh::PointIndex;
 
@@ -44,15 +44,16 @@ impl std::str::FromStr for TransferRule {
 /// template's welded faces), given `alignment` (the similarity bringing the target onto the
 /// template and its relative residual, from `align`): seeds are placed on the template as a
 /// careful user would (10 per label, 3 on borders) and carried across.
-pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, alignment: (Similarity, f64), rule: TransferRule) -> Vec<(usize, u32)> {
+pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, alignment: (Similarity, f64), rule: TransferRule) -> Result<Vec<(usize, u32)>, SegmentError> {
     let (sim, residual) = alignment;
     let moved: Vec<[f64; 3]> = target.mesh.welded.mesh.centroids().into_iter().map(|c| sim.apply(c)).collect();
     let tree = PointIndex::new(&moved);
     let template_seeds = simulate_seeds(&template.mesh.welded.mesh, &template.graph, labels, 10, 3);
     let centroids = template.mesh.welded.mesh.centroids();
-    let features = (rule == TransferRule::Eigen).then(|| {
-        (abs_eigenfunctions(&template.mesh.welded.mesh, &template.eigen), abs_eigenfunctions(&target.mesh.welded.mesh, &target.eigen))
-    });
+    let features = match rule {
+        TransferRule::Eigen => Some((abs_eigenfunctions(&template.mesh.welded.mesh, template.spectrum()?), abs_eigenfunctions(&target.mesh.welded.mesh, target.spectrum()?))),
+        _ => None,
+    };
     let mapped: Vec<(usize, u32)> = template_seeds
         .iter()
         .map(|&(f, label)| {
@@ -70,7 +71,7 @@ pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, 
         })
         .collect();
     let margin = UNCERTAINTY_MARGIN * residual * rms_radius(&centroids);
-    keep_unambiguous(mapped, &moved, &centroids, labels, margin)
+    Ok(keep_unambiguous(mapped, &moved, &centroids, labels, margin))
 }
 
 /// How many alignment residuals a carried seed must stay clear of the template's borders.

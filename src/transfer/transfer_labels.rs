@@ -53,11 +53,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let mut carried = Vec::new();
     for t in templates {
         p += match rule {
-            TransferRule::Fmap => spectral_distribution(t, classes, target),
+            TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {
                 let alignment = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
                 if rule != TransferRule::Copy {
-                    carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule));
+                    carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
                 aligned_distribution(t, classes, target, &alignment.0)
             }
@@ -81,16 +81,16 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
 
 /// #Ft×K: each target face takes the label distribution of the template vertices its own
 /// vertices map to through the spectra.
-fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> DMatrix<f64> {
+fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Result<DMatrix<f64>, SegmentError> {
     let positions = &target.mesh.welded.mesh.positions;
     let rows = strided(positions.len(), MAPPED_TARGET_VERTICES);
-    let (mapped, _) = spectral_point_map(t.segmenter.basis(), target.basis(), &rows, &PointMapOptions::default());
+    let (mapped, _) = spectral_point_map(t.segmenter.basis()?, target.basis()?, &rows, &PointMapOptions::default());
     // The carried labels only place seeds and weigh confidence, so on a large target the
     // vertices between the mapped ones borrow the map of the nearest.
     let tree = PointIndex::new(&rows.iter().map(|&v| positions[v]).collect::<Vec<_>>());
     let pull: Vec<usize> = positions.iter().map(|&p| mapped[tree.nearest(p)]).collect();
     let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
-    face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex)
+    Ok(face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex))
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from

@@ -1,77 +1,95 @@
 use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, NoFiles};
 use crate::segment::{Method, Segmenter};
-use crate::transfer::{transfer_labels, Template, TransferRule};
-use crate::spectral::EigsOptions;
+use crate::spectral::{Eigen, EigsOptions};
+use nalgebra::DMatrix;
 use wasm_bindgen::prelude::*;
 
-/// A mesh prepared for segmentation in the page's worker: the spectrum is computed once, every
-/// Segment afterwards reuses it.
+/// A mesh prepared for segmentation in the page's worker: the face graph is built at once, the
+/// spectrum only when a method needs it (or given, computed by another worker or cached), and
+/// every Segment afterwards reuses both.
 #[wasm_bindgen]
 pub struct SegmentSession {
-    segmenter: Segmenter,
+    pub(super) segmenter: Segmenter,
 }
 
-fn prepare(mesh: crate::mesh::LoadedMesh, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
-    let mut report = |p: crate::spectral::Progress| {
-        let _ = progress.call2(&JsValue::NULL, &JsValue::from(p.stage), &JsValue::from(p.fraction));
-        true
-    };
-    let segmenter = Segmenter::new(mesh, &EigsOptions::default(), &mut report).map_err(|e| JsError::new(&e.to_string()))?;
-    Ok(SegmentSession { segmenter })
+pub(super) fn js_error(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
 }
 
 #[wasm_bindgen]
 impl SegmentSession {
-    /// Loads and prepares the mesh in `files` (as `open_mesh`); `progress(stage, fraction)`.
-    pub fn open(names: Vec<String>, contents: Vec<js_sys::Uint8Array>, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
-        prepare(super::mesh::load_dropped(names, contents)?, progress)
+    /// Loads the mesh in `files` (as `open_mesh`) and builds its face graph.
+    pub fn open(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<SegmentSession, JsError> {
+        let mesh = super::mesh::load_dropped(names, contents)?;
+        Ok(SegmentSession { segmenter: Segmenter::new(mesh, &EigsOptions::default()) })
     }
 
     /// Prepares the page's sample frame (the same mesh `sample_frame` returns).
-    pub fn sample(resolution: usize, progress: &js_sys::Function) -> Result<SegmentSession, JsError> {
+    pub fn sample(resolution: usize) -> Result<SegmentSession, JsError> {
         let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
         let glb = crate::mesh::write_glb(&frame.mesh, None);
-        let mesh = load_mesh("sample-frame.glb", &glb, &NoFiles, Default::default()).map_err(|e| JsError::new(&e.to_string()))?;
-        prepare(mesh, progress)
+        let mesh = load_mesh("sample-frame.glb", &glb, &NoFiles, Default::default()).map_err(js_error)?;
+        Ok(SegmentSession { segmenter: Segmenter::new(mesh, &EigsOptions::default()) })
     }
 
-    /// Labels for every welded face from `faces[i]` seeded with `labels[i]`, over `classes`.
-    pub fn segment(&self, faces: Vec<u32>, labels: Vec<u32>, classes: usize, method: &str) -> Result<Vec<u32>, JsError> {
-        let method: Method = method.parse().map_err(|e: crate::segment::SegmentError| JsError::new(&e.to_string()))?;
-        let n = self.segmenter.areas.len();
-        let seeds: Vec<(usize, u32)> = faces
-            .iter()
-            .zip(&labels)
-            .filter(|(&f, &l)| (f as usize) < n && (l as usize) < classes)
-            .map(|(&f, &l)| (f as usize, l))
-            .collect();
-        self.segmenter.segment(&seeds, classes, method).map_err(|e| JsError::new(&e.to_string()))
+    /// Computes the spectrum now if it is not there yet; `progress(stage, fraction)`.
+    pub fn compute_spectrum(&self, progress: &js_sys::Function) -> Result<(), JsError> {
+        let mut report = |p: crate::spectral::Progress| {
+            let _ = progress.call2(&JsValue::NULL, &JsValue::from(p.stage), &JsValue::from(p.fraction));
+            true
+        };
+        self.segmenter.spectrum_with(&mut report).map(|_| ()).map_err(js_error)
     }
 
-    /// Labels this mesh from a labelled `template` session (`labels`: #F of the template's
-    /// welded faces, over `classes`) through a functional map between the two spectra.
-    /// Returns `{labels, confidence, seedFaces, seedLabels}` (#F labels and confidences in
-    /// [0, 1]; the carried seeds a correction segments from with the user's own).
-    pub fn transfer_from(&self, template: &SegmentSession, labels: Vec<u32>, classes: usize) -> Result<JsValue, JsError> {
-        if labels.len() != template.segmenter.areas.len() || labels.iter().any(|&l| l as usize >= classes) {
-            return Err(JsError::new("the template's labels do not fit the template mesh"));
+    pub fn has_spectrum(&self) -> bool {
+        self.segmenter.has_spectrum()
+    }
+
+    /// The k eigenvalues, ascending (computing the spectrum if needed).
+    pub fn spectrum_values(&self) -> Result<Vec<f64>, JsError> {
+        Ok(self.segmenter.spectrum().map_err(js_error)?.values.clone())
+    }
+
+    /// The #V×k eigenvectors, column after column (computing the spectrum if needed).
+    pub fn spectrum_vectors(&self) -> Result<Vec<f64>, JsError> {
+        Ok(self.segmenter.spectrum().map_err(js_error)?.vectors.as_slice().to_vec())
+    }
+
+    /// Gives the spectrum `spectrum_values` and `spectrum_vectors` returned for this same mesh.
+    pub fn set_spectrum(&self, values: Vec<f64>, vectors: Vec<f64>) -> Result<(), JsError> {
+        let k = values.len().max(1);
+        if vectors.len() % k != 0 {
+            return Err(JsError::new("the spectrum's vectors do not fit its values"));
         }
-        let templates = [Template { segmenter: &template.segmenter, labels: &labels }];
-        let result = transfer_labels(&templates, classes, &self.segmenter, TransferRule::Fmap).map_err(|e| JsError::new(&e.to_string()))?;
-        let seeds = &result.seeds;
-        let out = js_sys::Object::new();
-        let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
-        let _ = set("labels", js_sys::Uint32Array::from(result.labels.as_slice()).into());
-        let _ = set("confidence", js_sys::Float64Array::from(result.confidence.as_slice()).into());
-        let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
-        let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
-        Ok(out.into())
+        let vectors = DMatrix::from_vec(vectors.len() / k, values.len(), vectors);
+        self.segmenter.set_spectrum(Eigen { values, vectors }).map_err(js_error)
+    }
+
+    /// Labels for every welded face from the user's seeds (`faces[i]` seeded with `labels[i]`)
+    /// over `classes`, with seeds carried by a transfer (`carried_faces`, `carried_labels`;
+    /// empty if none), which give way near a user seed of another label.
+    pub fn segment(&self, faces: Vec<u32>, labels: Vec<u32>, classes: usize, method: &str, carried_faces: Vec<u32>, carried_labels: Vec<u32>) -> Result<Vec<u32>, JsError> {
+        let method: Method = method.parse().map_err(js_error)?;
+        let user = self.seeds(&faces, &labels, classes);
+        let carried = self.seeds(&carried_faces, &carried_labels, classes);
+        if carried.is_empty() {
+            return self.segmenter.segment(&user, classes, method).map_err(js_error);
+        }
+        self.segmenter.segment_corrected(&user, &carried, classes, method).map_err(js_error)
     }
 
     /// Surface area of each welded face (#F), for the share of each label.
     pub fn areas(&self) -> Vec<f64> {
         self.segmenter.areas.clone()
+    }
+}
+
+impl SegmentSession {
+    /// (face, label) pairs of this mesh, dropping any that name no face or label.
+    fn seeds(&self, faces: &[u32], labels: &[u32], classes: usize) -> Vec<(usize, u32)> {
+        let n = self.segmenter.areas.len();
+        faces.iter().zip(labels).filter(|(&f, &l)| (f as usize) < n && (l as usize) < classes).map(|(&f, &l)| (f as usize, l)).collect()
     }
 }
 

@@ -12,7 +12,7 @@ fn load(name: &str, bytes: &[u8]) -> Result<lunette::mesh::LoadedMesh, MeshError
 
 fn segment_all(mesh: &TriMesh, seeds: &[(usize, u32)], classes: usize) -> Vec<u32> {
     let loaded = load("m.off", write_off(mesh).as_bytes()).unwrap();
-    let s = Segmenter::new(loaded, &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::with_spectrum(loaded, &Default::default(), &mut |_| true).unwrap();
     let labels = s.segment(seeds, classes, Method::Default).unwrap();
     assert_eq!(labels.len(), s.areas.len());
     assert!(labels.iter().all(|&l| (l as usize) < classes.max(1)));

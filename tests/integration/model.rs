@@ -11,7 +11,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 fn frame(resolution: usize, lens_width: f64, lens_height: f64, bridge_width: f64) -> (LabelledMesh, Segmenter) {
     let f = generate_frame(&FrameParams { resolution, lens_width, lens_height, bridge_width, ..Default::default() });
     let loaded = load_mesh("f.off", write_off(&f.mesh).as_bytes(), &NoFiles, Default::default()).unwrap();
-    let s = Segmenter::new(loaded, &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::with_spectrum(loaded, &Default::default(), &mut |_| true).unwrap();
     (f, s)
 }
 

@@ -12,7 +12,7 @@ use nalgebra::DMatrix;
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn segmenter(mesh: lunette::mesh::LoadedMesh) -> Segmenter {
-    Segmenter::new(mesh, &EigsOptions::default(), &mut |_| true).unwrap()
+    Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).unwrap()
 }
 
 fn truth_of(text: &[u8]) -> Vec<u32> {
@@ -199,4 +199,34 @@ fn twenty_labels_are_segmented() {
     let faces = vec![Some(0u32); 4];
     assert!(Seeds::from_json(&json(64)).unwrap().resolve(&faces).is_ok());
     assert_eq!(Seeds::from_json(&json(65)).unwrap().resolve(&faces).unwrap_err(), SegmentError::LabelCount(65));
+}
+
+#[test]
+fn the_default_method_needs_no_spectrum_and_labels_as_with_one() {
+    let truth = truth_of(shared!("psb-glasses/seg/45/45_0.seg"));
+    let lazy = Segmenter::new(load("45.off", psb_off(45)), &EigsOptions::default());
+    let eager = segmenter(load("45.off", psb_off(45)));
+    let seeds = simulate_seeds(&lazy.mesh.welded.mesh, &lazy.graph, &truth, 10, 3);
+    let classes = *truth.iter().max().unwrap() as usize + 1;
+    for method in [Method::Default, Method::CreaseWalk, Method::RandomWalk] {
+        assert_eq!(lazy.segment(&seeds, classes, method).unwrap(), eager.segment(&seeds, classes, method).unwrap(), "{method:?}");
+    }
+    assert!(!lazy.has_spectrum(), "only the report's method reads the spectrum");
+    assert_eq!(lazy.segment(&seeds, classes, Method::Report).unwrap(), eager.segment(&seeds, classes, Method::Report).unwrap());
+    assert!(lazy.has_spectrum());
+}
+
+#[test]
+fn a_spectrum_from_elsewhere_is_used_if_it_fits() {
+    let mesh = || load("41.off", psb_off(41));
+    let computed = segmenter(mesh());
+    let given = Segmenter::new(mesh(), &EigsOptions::default());
+    let eigen = computed.spectrum().unwrap().clone();
+    let mut short = eigen.clone();
+    short.vectors = short.vectors.rows(0, 10).into_owned();
+    let refused = given.set_spectrum(short).unwrap_err();
+    assert!(matches!(refused, SegmentError::SpectrumShape { rows: 10, .. }), "{refused}");
+    given.set_spectrum(eigen.clone()).unwrap();
+    assert_eq!(given.spectrum().unwrap().values, eigen.values);
+    assert_eq!(given.set_spectrum(eigen), Err(SegmentError::SpectrumSet));
 }

@@ -5,15 +5,15 @@
 use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::evaluate::area_accuracy;
-use lunette::segment::Segmenter;
+use lunette::evaluate::{area_accuracy, simulate_correction};
+use lunette::segment::{user_seeds_first, Method, Segmenter};
 use lunette::transfer::{transfer_labels, Template, TransferRule};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn prepare(mesh: &TriMesh) -> Segmenter {
     let loaded = load_mesh("m.off", write_off(mesh).as_bytes(), &NoFiles, Default::default()).unwrap();
-    Segmenter::new(loaded, &Default::default(), &mut |_| true).unwrap()
+    Segmenter::with_spectrum(loaded, &Default::default(), &mut |_| true).unwrap()
 }
 
 /// Rotated by angles `a`, scaled, mirrored in x, midpoint-subdivided if `finer`, faces
@@ -51,10 +51,39 @@ fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, tr
 
 /// A PSB model prepared, with its front/temple truth per welded face.
 fn psb_semantic(id: u32, lab: &[u8]) -> (Segmenter, Vec<u32>) {
-    let s = Segmenter::new(crate::common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::with_spectrum(crate::common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
     let per_input: Vec<u32> = String::from_utf8_lossy(lab).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
     (s, truth)
+}
+
+#[test]
+fn clicks_where_a_transfer_is_wrong_correct_it() {
+    // 42 → 47, among the worst pairs: temples of other proportions.
+    let (a, la) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    let (c, truth) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Fmap).unwrap();
+    let mut accuracy = vec![area_accuracy(&got.labels, &truth, &c.areas)];
+    let (mut labels, mut clicks) = (got.labels.clone(), Vec::new());
+    for _ in 0..2 {
+        clicks.push(simulate_correction(&c.graph, &c.areas, &labels, &truth).unwrap());
+        labels = c.segment_corrected(&clicks, &got.seeds, 2, Method::Default).unwrap();
+        accuracy.push(area_accuracy(&labels, &truth, &c.areas));
+        assert!(clicks.iter().all(|&(f, l)| labels[f] == l), "a user's seed keeps its label");
+    }
+    eprintln!("42 → 47, then clicks: {accuracy:.4?}");
+    assert!(accuracy[0] < 0.95 && accuracy[1..].iter().all(|&a| a >= 0.965), "42 → 47: {accuracy:.4?}");
+}
+
+#[test]
+fn a_users_seed_overrules_the_carried_seeds_near_it() {
+    let centroids: Vec<[f64; 3]> = (0..10).map(|i| [i as f64, 0.0, 0.0]).collect();
+    let carried = [(1, 0), (2, 1), (3, 0), (8, 0)];
+    let seeds = user_seeds_first(&[(2, 0)], &carried, &centroids, 1.5);
+    // Face 2 is the user's; 1 and 3 agree with it; 8 is far.
+    assert_eq!(seeds, vec![(2, 0), (1, 0), (3, 0), (8, 0)]);
+    let seeds = user_seeds_first(&[(2, 1)], &carried, &centroids, 1.5);
+    assert_eq!(seeds, vec![(2, 1), (8, 0)]);
 }
 
 #[test]

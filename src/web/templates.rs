@@ -1,0 +1,57 @@
+use super::session::{js_error, SegmentSession};
+use crate::transfer::{transfer_labels, Template, TransferRule};
+use wasm_bindgen::prelude::*;
+
+/// Labelled frames to transfer from, as the page's template library holds them: each a
+/// prepared mesh (with its spectrum) and its #F welded-face labels, all over the same labels.
+#[wasm_bindgen]
+pub struct TemplateLibrary {
+    templates: Vec<(SegmentSession, Vec<u32>)>,
+    classes: usize,
+}
+
+#[wasm_bindgen]
+impl TemplateLibrary {
+    /// An empty library of templates labelled over `classes` labels.
+    #[wasm_bindgen(constructor)]
+    pub fn new(classes: usize) -> TemplateLibrary {
+        TemplateLibrary { templates: Vec::new(), classes }
+    }
+
+    /// Adds `template` with its labels (#F of its welded faces); refused if they do not fit it.
+    pub fn add(&mut self, template: SegmentSession, labels: Vec<u32>) -> Result<(), JsError> {
+        if labels.len() != template.segmenter.areas.len() || labels.iter().any(|&l| l as usize >= self.classes) {
+            return Err(JsError::new("the template's labels do not fit the template mesh"));
+        }
+        self.templates.push((template, labels));
+        Ok(())
+    }
+
+    pub fn len(&self) -> usize {
+        self.templates.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.templates.is_empty()
+    }
+}
+
+#[wasm_bindgen]
+impl SegmentSession {
+    /// Labels this mesh from every template of `library`, their carried labels fused per face,
+    /// through functional maps between the spectra (the default rule). Returns `{labels,
+    /// confidence, seedFaces, seedLabels}`: #F labels and confidences in [0, 1], and the carried
+    /// seeds a correction segments from with the user's own.
+    pub fn transfer_from(&self, library: &TemplateLibrary) -> Result<JsValue, JsError> {
+        let templates: Vec<Template> = library.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect();
+        let result = transfer_labels(&templates, library.classes, &self.segmenter, TransferRule::Fmap).map_err(js_error)?;
+        let seeds = &result.seeds;
+        let out = js_sys::Object::new();
+        let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
+        let _ = set("labels", js_sys::Uint32Array::from(result.labels.as_slice()).into());
+        let _ = set("confidence", js_sys::Float64Array::from(result.confidence.as_slice()).into());
+        let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
+        let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
+        Ok(out.into())
+    }
+}
