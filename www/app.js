@@ -2,12 +2,13 @@
 // segments, and the result colours the mesh. Nothing leaves the page.
 import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 import * as store from './store.js';
+import * as library from './templates.js';
+import { GREY, labelColour, colourOf } from './colours.js';
+import { SpectrumJob } from './spectrum.js';
 
 const SAMPLE_RESOLUTION = 120;
 /** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
 const MAX_LABELS = 64;
-const PALETTE = [[217, 95, 2], [27, 158, 119], [117, 112, 179], [231, 41, 138], [102, 166, 30], [230, 171, 2], [166, 118, 29], [31, 120, 180], [227, 26, 28]];
-const GREY = [185, 185, 185];
 const $ = (selector) => document.querySelector(selector);
 
 const state = {
@@ -15,6 +16,12 @@ const state = {
   labels: ['tenon', 'circle', 'bridge'], current: 0,
   seeds: new Map(), result: null, worker: null, workerReady: false, source: null,
   undo: [], redo: [], dirty: false,
+  // Seeds a transfer carried: Segment uses them with the user's, which win near them.
+  carried: new Map(),
+  // The open mesh's spectrum (a SpectrumJob), computed by a second worker after open.
+  spectrum: null, awaitingSpectrum: false,
+  // Counts requests that wait before reaching the worker, so that Cancel can drop them.
+  requests: 0,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -25,7 +32,7 @@ function fingerprint() {
 
 function persist() {
   if (!state.mesh) return;
-  store.save(fingerprint(), { labels: state.labels, seeds: [...state.seeds], result: state.result && [...state.result] });
+  store.save(fingerprint(), { labels: state.labels, seeds: [...state.seeds], carried: [...state.carried], result: state.result && [...state.result] });
 }
 
 /** Records the seeds before a change, for undo. */
@@ -47,19 +54,6 @@ function restoreSeeds(from, to) {
 function say(text) { $('#status').textContent = text; }
 function warn(text) { const a = $('#alert'); a.textContent = text; a.hidden = !text; }
 
-/** Label `label`'s colour: the fixed nine, then hues spread by the golden angle. */
-function labelColour(label) {
-  if (label < PALETTE.length) return PALETTE[label];
-  const hue = ((label - PALETTE.length) * 137.508) % 360;
-  const f = (n) => { const k = (n + hue / 30) % 12; return Math.round(255 * (0.55 - 0.4 * Math.max(-1, Math.min(k - 3, 9 - k, 1)))); };
-  return [f(0), f(8), f(4)];
-}
-
-function colourOf(label, strength) {
-  const c = labelColour(label);
-  return c.map((v, k) => Math.round(GREY[k] + (v - GREY[k]) * strength));
-}
-
 function paint() {
   if (!state.mesh) return;
   const n = state.mesh.face_count();
@@ -70,6 +64,7 @@ function paint() {
     const c = state.result ? colourOf(state.result[f], strength) : GREY;
     rgb.set(c, f * 3);
   }
+  for (const [face, label] of state.carried) rgb.set(labelColour(label).map((v) => Math.round(v * 0.8)), face * 3);
   for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
   draw();
@@ -126,7 +121,9 @@ function removeLabel(i) {
   if (state.labels.length <= 1) { warn('Keep at least one label.'); return; }
   checkpoint();
   state.labels.splice(i, 1);
-  state.seeds = new Map([...state.seeds].filter(([, l]) => l !== i).map(([f, l]) => [f, l > i ? l - 1 : l]));
+  const without = (seeds) => new Map([...seeds].filter(([, l]) => l !== i).map(([f, l]) => [f, l > i ? l - 1 : l]));
+  state.seeds = without(state.seeds);
+  state.carried = without(state.carried);
   state.result = null;
   state.uncertain = null;
   renderPalette(); renderResult(); paint(); persist();
@@ -185,15 +182,19 @@ function startWorker() {
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
     else if (data.type === 'labels') {
       state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
+      state.lastSeconds = (performance.now() - state.started) / 1000;
       renderResult(); paint(); persist(); say('Segmented.');
     } else if (data.type === 'transferred') {
       checkpoint();
-      state.labels = data.names;
-      state.seeds = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
+      state.labels = state.transferNames;
+      state.seeds = new Map();
+      state.carried = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      state.lastSeconds = (performance.now() - state.started) / 1000;
       state.uncertain = data.confidence ? Uint8Array.from(data.confidence, (c) => (c < 0.5 ? 1 : 0)) : null;
       renderPalette(); renderResult(); paint(); persist();
-      say(`Transferred from the template: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it and add seeds where it is wrong.`);
+      const from = data.templates === 1 ? 'the template' : `${data.templates} templates`;
+      say(`Labelled from ${from}: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
     } else if (data.type === 'error') {
       setProgress(null); $('#cancel').hidden = true;
       warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);
@@ -208,6 +209,22 @@ function startWorker() {
     startWorker();
   };
   if (state.source) state.worker.postMessage(state.source);
+  if (state.spectrum?.result) state.worker.postMessage({ type: 'set-spectrum', ...state.spectrum.result });
+}
+
+/** Starts the open mesh's spectrum in its own worker; the segmentation worker gets it when
+ *  it is there. */
+function startSpectrum(source) {
+  state.spectrum?.cancel();
+  const job = new SpectrumJob(source, (fraction) => { if (state.awaitingSpectrum) setProgress('spectrum', fraction); });
+  state.spectrum = job;
+  job.ready.then((spectrum) => { if (state.spectrum === job) state.worker?.postMessage({ type: 'set-spectrum', ...spectrum }); }, () => {});
+}
+
+/** The open mesh's spectrum, showing its progress while it is awaited. */
+async function awaitSpectrum() {
+  state.awaitingSpectrum = true;
+  try { return await state.spectrum.ready; } finally { state.awaitingSpectrum = false; }
 }
 
 async function show(mesh, source) {
@@ -215,6 +232,7 @@ async function show(mesh, source) {
   state.mesh = mesh;
   state.centroids = mesh.centroids();
   state.seeds = new Map();
+  state.carried = new Map();
   state.result = null;
   state.uncertain = null;
   state.undo = [];
@@ -225,23 +243,31 @@ async function show(mesh, source) {
   const saved = await store.load(fingerprint());
   if (saved && state.mesh === mesh) {
     state.labels = saved.labels;
-    state.seeds = new Map(saved.seeds.filter(([f, l]) => f < mesh.face_count() && l < saved.labels.length));
+    const fits = ([f, l]) => f < mesh.face_count() && l < saved.labels.length;
+    state.seeds = new Map(saved.seeds.filter(fits));
+    state.carried = new Map((saved.carried ?? []).filter(fits));
     state.result = saved.result && saved.result.length === mesh.face_count() ? Uint32Array.from(saved.result) : null;
     renderPalette();
   }
   renderResult();
   paint();
   startWorker();
+  startSpectrum(source);
 }
 
 function segment() {
-  if (state.seeds.size === 0) { warn('Seed at least one face of each part first.'); return; }
+  if (state.seeds.size === 0 && state.carried.size === 0) { warn('Seed at least one face of each part first.'); return; }
   warn('');
   if (!state.workerReady) { state.pending = true; setProgress('spectrum', 0); $('#cancel').hidden = false; return; }
   state.pending = false;
   $('#cancel').hidden = false;
+  state.started = performance.now();
   const faces = [...state.seeds.keys()];
-  state.worker.postMessage({ type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value });
+  const carriedFaces = [...state.carried.keys()];
+  state.worker.postMessage({
+    type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
+    carriedFaces, carriedLabels: carriedFaces.map((f) => state.carried.get(f)),
+  });
 }
 
 function exportLabels() {
@@ -263,18 +289,61 @@ const baseName = () => (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/,
 
 async function saveTemplate() {
   if (!state.result) { warn('Segment first: a template needs labels.'); return; }
-  await store.save('template', { source: state.source, result: [...state.result], labels: state.labels, file: state.mesh.summary().file });
-  say(`Saved ${state.mesh.summary().file} as the template.`);
+  const { mesh, result, labels, source } = state;
+  const file = mesh.summary().file;
+  try {
+    say(`Saving ${file} as a template…`);
+    const spectrum = await awaitSpectrum();
+    setProgress(null);
+    if (state.mesh !== mesh) return;
+    await library.add({ name: file, file, faces: result.length, labels: [...labels], result: [...result], source, spectrum });
+    await renderTemplates();
+    say(`Saved ${file} as a template (${$('#templates').children.length} in the library).`);
+  } catch (error) {
+    setProgress(null);
+    warn(`Could not save the template: ${error.message ?? error}`);
+  }
 }
 
-async function transferFromTemplate() {
-  const template = await store.load('template');
-  if (!template) { warn('No template yet: segment a frame and press "Save as template" first.'); return; }
+async function labelFromTemplates() {
+  const templates = await library.loadAll();
+  if (templates.length === 0) { warn('No template yet: segment a frame and press "Save as template" first.'); return; }
+  const names = JSON.stringify(templates[0].labels);
+  const odd = templates.filter((t) => JSON.stringify(t.labels) !== names);
+  if (odd.length > 0) {
+    warn(`The templates must name the same labels: ${templates[0].name} has ${templates[0].labels.join(', ')}, but ${odd.map((t) => `${t.name} has ${t.labels.join(', ')}`).join('; ')}. Remove or relabel one.`);
+    return;
+  }
   warn('');
   $('#cancel').hidden = false;
-  // Posted messages queue behind the mesh's preparation in the worker.
-  setProgress('template', 0);
-  state.worker.postMessage({ type: 'transfer', template });
+  state.started = performance.now();
+  const request = ++state.requests;
+  try {
+    await awaitSpectrum();
+  } catch (error) {
+    setProgress(null); $('#cancel').hidden = true; warn(error.message); return;
+  }
+  if (request !== state.requests) return;
+  state.transferNames = [...templates[0].labels];
+  setProgress('templates', 0);
+  state.worker.postMessage({ type: 'transfer', templates, classes: templates[0].labels.length });
+}
+
+async function renderTemplates() {
+  const entries = await library.list();
+  $('#templates-title').textContent = entries.length ? `Templates (${entries.length})` : 'Templates';
+  library.render($('#templates'), entries, {
+    onRename: async (e) => {
+      const name = window.prompt('Template name', e.name);
+      if (name && name.trim()) { await library.rename(e.id, name.trim()); renderTemplates(); }
+    },
+    onRemove: async (e) => {
+      if (!window.confirm(`Remove the template ${e.name} from this browser?`)) return;
+      await library.remove(e.id);
+      renderTemplates();
+      say(`Removed the template ${e.name}.`);
+    },
+  });
 }
 
 function exportGltf() {
@@ -446,16 +515,16 @@ function wireControls() {
   input.addEventListener('change', () => { openFiles(input.files); input.value = ''; });
   $('#frame').addEventListener('click', () => { state.view.frame_model(); draw(); });
   $('#segment').addEventListener('click', segment);
-  $('#cancel').addEventListener('click', () => { startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.'); });
+  $('#cancel').addEventListener('click', () => { state.requests++; startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.'); });
   $('#export-labels').addEventListener('click', exportLabels);
-  $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); paint(); persist(); });
+  $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
   $('#save-template').addEventListener('click', saveTemplate);
   $('#add-label').addEventListener('click', addLabel);
   const brush = $('#brush');
   const showBrush = () => { $('#brush-value').textContent = `${brush.value} px`; };
   brush.addEventListener('input', showBrush);
-  $('#transfer').addEventListener('click', transferFromTemplate);
+  $('#transfer').addEventListener('click', labelFromTemplates);
   $('#save-seeds').addEventListener('click', saveSeeds);
   $('#load-seeds').addEventListener('click', () => $('#seeds-file').click());
   $('#seeds-file').addEventListener('change', async () => { const f = $('#seeds-file').files[0]; $('#seeds-file').value = ''; if (f) loadSeeds(await f.text()); });
@@ -480,6 +549,7 @@ function wireControls() {
 async function main() {
   wireControls();
   renderPalette();
+  renderTemplates();
   say('Loading…');
   try {
     await init();
@@ -504,6 +574,11 @@ window.lunette = {
   },
   seeds: () => [...state.seeds.entries()],
   result: () => state.result && [...state.result],
+  /** The labels per input face, as "Export labels" writes them. */
+  seg: () => state.result && state.mesh.labels_to_seg(state.result).trim().split('\n').map(Number),
+  carried: () => [...state.carried.entries()],
+  /** Seconds from the last Segment or Label from templates to its labels. */
+  lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */
   exhaustWorkerMemory: () => state.worker.postMessage({ type: 'exhaust-memory' }),
   /** Milliseconds per orbit step and redraw, over `n` frames (ends with a GPU readback). */

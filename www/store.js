@@ -1,4 +1,5 @@
-// Seeds and labels of each mesh, kept in IndexedDB so a reload (or a crash) loses nothing.
+// Seeds and labels of each mesh, and the template library, kept in IndexedDB so a reload (or a
+// crash) loses nothing.
 const DB = 'lunette';
 const STORE = 'work';
 
@@ -23,5 +24,9 @@ async function run(mode, action) {
 
 /** Saves `value` under `key` (a mesh fingerprint). */
 export const save = (key, value) => run('readwrite', (s) => s.put(value, key)).catch(() => {});
+/** As `save`, but a failure (storage full, say) rejects, for callers that must say so. */
+export const put = (key, value) => run('readwrite', (s) => s.put(value, key));
+/** Forgets `key`. */
+export const remove = (key) => run('readwrite', (s) => s.delete(key)).catch(() => {});
 /** The value saved under `key`, or undefined. */
 export const load = (key) => run('readonly', (s) => s.get(key)).catch(() => undefined);

@@ -1,20 +1,63 @@
-// The segmentation worker: the wasm core runs here so the page never freezes. Messages in:
-// {type: 'open', names, contents} | {type: 'sample', resolution} | {type: 'segment', faces,
-// labels, classes, method} | {type: 'transfer', template} | {type: 'exhaust-memory'} (the
-// out-of-memory test). Messages out: progress, ready, labels, transferred, error.
-import init, { SegmentSession, exhaust_memory } from './pkg/lunette.js';
+// The page's workers: the wasm core runs here so the page never freezes. One worker segments;
+// a second computes the spectrum in the background so that a Segment never waits for it.
+// Messages in: {type: 'open', names, contents} | {type: 'sample', resolution} (prepare a mesh) |
+// {type: 'spectrum', source} (the spectrum worker: prepare `source`, compute its spectrum, post
+// it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
+// carriedFaces, carriedLabels, classes, method, id} | {type: 'transfer', templates, classes} |
+// {type: 'exhaust-memory'} (the out-of-memory test).
+// Messages out: progress, ready, spectrum, labels, transferred, error.
+import init, { SegmentSession, TemplateLibrary, exhaust_memory } from './pkg/lunette.js';
 
 let prepared = null;
+const ready = init();
 
 function prepare(source) {
-  return source.type === 'open'
-    ? SegmentSession.open(source.names, source.contents, progress)
-    : SegmentSession.sample(source.resolution, progress);
+  return source.type === 'open' ? SegmentSession.open(source.names, source.contents) : SegmentSession.sample(source.resolution);
 }
-const ready = init();
 
 function progress(stage, fraction) {
   postMessage({ type: 'progress', stage, fraction });
+}
+
+/** A prepared mesh with its spectrum: the one given, or computed now. */
+function withSpectrum(session, spectrum, stage) {
+  if (spectrum && !session.has_spectrum()) session.set_spectrum(spectrum.values, spectrum.vectors);
+  if (!session.has_spectrum()) session.compute_spectrum((_, fraction) => progress(stage, fraction));
+  return session;
+}
+
+function spectrumOf(source) {
+  const session = withSpectrum(prepare(source), null, 'spectrum');
+  const values = Float64Array.from(session.spectrum_values());
+  const vectors = Float64Array.from(session.spectrum_vectors());
+  session.free();
+  postMessage({ type: 'spectrum', values, vectors }, [values.buffer, vectors.buffer]);
+}
+
+function transfer({ templates, classes }) {
+  if (!prepared) throw new Error('the mesh is still being prepared');
+  const library = new TemplateLibrary(classes);
+  try {
+    templates.forEach((t, i) => {
+      const stage = `template ${i + 1} of ${templates.length} (${t.name})`;
+      progress(stage, 0);
+      library.add(withSpectrum(prepare(t.source), t.spectrum, stage), Uint32Array.from(t.result));
+    });
+    withSpectrum(prepared, null, 'spectrum');
+    progress('transfer', 0.5);
+    const out = prepared.transfer_from(library);
+    postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: templates.length });
+  } finally {
+    library.free();
+  }
+}
+
+function segment(data) {
+  if (!prepared) throw new Error('the mesh is still being prepared');
+  progress('labelling', 0.5);
+  const u32 = (a) => Uint32Array.from(a ?? []);
+  const labels = prepared.segment(u32(data.faces), u32(data.labels), data.classes, data.method, u32(data.carriedFaces), u32(data.carriedLabels));
+  postMessage({ type: 'labels', labels, id: data.id });
 }
 
 self.onmessage = async ({ data }) => {
@@ -23,29 +66,18 @@ self.onmessage = async ({ data }) => {
     if (data.type === 'open' || data.type === 'sample') {
       prepared?.free();
       prepared = null;
-      progress('spectrum', 0);
       prepared = prepare(data);
       postMessage({ type: 'ready', areas: prepared.areas() });
-    } else if (data.type === 'transfer') {
-      if (!prepared) throw new Error('the mesh is still being prepared');
-      progress('template', 0);
-      const template = prepare(data.template.source);
-      progress('transfer', 0.5);
-      const out = prepared.transfer_from(template, Uint32Array.from(data.template.result), data.template.labels.length);
-      template.free();
-      postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, names: data.template.labels });
-    } else if (data.type === 'exhaust-memory') {
-      exhaust_memory();
-    } else if (data.type === 'segment') {
-      if (!prepared) throw new Error('the mesh is still being prepared');
-      progress('labelling', 0.5);
-      const labels = prepared.segment(Uint32Array.from(data.faces), Uint32Array.from(data.labels), data.classes, data.method);
-      postMessage({ type: 'labels', labels, id: data.id });
-    }
+    } else if (data.type === 'spectrum') spectrumOf(data.source);
+    else if (data.type === 'set-spectrum') {
+      if (prepared && !prepared.has_spectrum()) prepared.set_spectrum(data.values, data.vectors);
+    } else if (data.type === 'transfer') transfer(data);
+    else if (data.type === 'segment') segment(data);
+    else if (data.type === 'exhaust-memory') exhaust_memory();
   } catch (error) {
     // A trap leaves the wasm instance unusable: say so and let the page start a fresh worker.
     const fatal = error instanceof WebAssembly.RuntimeError;
-    postMessage({ type: 'error', message: String(error.message ?? error), fatal });
+    postMessage({ type: 'error', message: String(error.message ?? error), fatal, during: data.type });
     if (fatal) self.close();
   }
 };

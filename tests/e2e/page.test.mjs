@@ -2,6 +2,7 @@
 // apart from the mesh on screen, and nothing leaves the page's origin.
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
+import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { openPage, root, shared } from './harness.mjs';
@@ -175,7 +176,7 @@ test('reloading the page restores the seeds', async () => {
 test('a posed copy of the sample is labelled from the saved template', async () => {
   const { page } = browser;
   await page.getByRole('button', { name: 'Save as template' }).click();
-  await page.getByRole('status').filter({ hasText: 'as the template' }).waitFor();
+  await page.getByRole('status').filter({ hasText: 'as a template (1 in the library)' }).waitFor({ timeout: 60000 });
   // The sample at another resolution, turned, mirrored and scaled, written as OFF.
   const other = core.sample_frame(100);
   const [p, ix, truth] = [other.positions(), other.indices(), other.truth()];
@@ -185,14 +186,83 @@ test('a posed copy of the sample is labelled from the saved template', async () 
   for (let i = 0; i < ix.length; i += 3) off += `3 ${ix[i]} ${ix[i + 1]} ${ix[i + 2]}\n`;
   await page.locator('#file').setInputFiles({ name: 'posed.off', mimeType: 'text/plain', buffer: Buffer.from(off) });
   await page.getByRole('status').filter({ hasText: 'Opened posed.off' }).waitFor();
-  await page.getByRole('button', { name: 'Transfer from template' }).click();
-  await page.getByRole('status').filter({ hasText: 'Transferred' }).waitFor({ timeout: 60000 });
+  await page.getByRole('button', { name: 'Label from templates' }).click();
+  await page.getByRole('status').filter({ hasText: 'Labelled from the template' }).waitFor({ timeout: 60000 });
   const labels = await page.evaluate(() => window.lunette.result());
   const accuracy = labels.filter((l, f) => l === truth[f]).length / truth.length;
   assert.ok(accuracy >= 0.97, `transferred labels match the truth at ${accuracy.toFixed(4)}`);
   const status = await page.getByRole('status').textContent();
   const uncertain = Number(/(\d+) % of the surface is uncertain/.exec(status)?.[1]);
   assert.ok(uncertain >= 0 && uncertain <= 20, `the page says how much is uncertain: ${status}`);
+});
+
+/** Opens PSB model `id`, seeds it from its front/temple truth (12 faces a label, from a
+ *  seeds file as "Load seeds" reads it), segments it and saves it as a template. */
+async function saveTemplateOf(page, id) {
+  await openPsb(page, id);
+  const truth = psbTruth(id);
+  const seeds = [0, 1].flatMap((label) => {
+    const faces = truth.flatMap((l, f) => (l === label ? [f] : []));
+    return Array.from({ length: 12 }, (_, i) => ({ face: faces[Math.floor(((i + 0.5) * faces.length) / 12)], label }));
+  });
+  await page.locator('#seeds-file').setInputFiles({ name: 'seeds.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify({ labels: ['front', 'temple'], seeds })) });
+  await page.getByRole('status').filter({ hasText: 'Loaded 24 seeds' }).waitFor();
+  await page.getByRole('button', { name: 'Segment' }).click();
+  await page.getByRole('status').filter({ hasText: 'Segmented' }).waitFor({ timeout: 60000 });
+  await page.getByRole('button', { name: 'Save as template' }).click();
+  await page.getByRole('status').filter({ hasText: `Saved ${id}.off as a template` }).waitFor({ timeout: 60000 });
+}
+
+async function openPsb(page, id) {
+  await page.locator('#file').setInputFiles(path.join(shared, `psb-glasses/off/${id}.off`));
+  await page.getByRole('status').filter({ hasText: `Opened ${id}.off` }).waitFor();
+}
+
+const psbTruth = (id) => fs.readFileSync(path.join(shared, `psb-glasses/semantic/${id}.lab`), 'utf8').trim().split(/\s+/).map(Number);
+const agreement = (labels, truth) => labels.filter((l, f) => l === truth[f]).length / truth.length;
+
+test('a library of two PSB frames labels a third; a click where it is wrong corrects it', async () => {
+  const { page } = browser;
+  // Prompts (rename) get a name, confirmations (remove, leave with unsaved work) a yes.
+  const answer = (d) => d.accept(d.type() === 'prompt' ? 'round frame' : undefined);
+  page.removeAllListeners('dialog');
+  page.on('dialog', answer);
+  await saveTemplateOf(page, 41);
+  await saveTemplateOf(page, 42);
+  const list = page.getByRole('list', { name: 'Template library' }).getByRole('listitem');
+  await page.getByRole('button', { name: 'Rename template 42.off' }).click();
+  await list.filter({ hasText: 'round frame' }).waitFor();
+  // The sample's template, two PSB frames: the first names other labels and is refused.
+  await openPsb(page, 48);
+  await page.getByRole('button', { name: 'Label from templates' }).click();
+  await page.getByRole('alert').filter({ hasText: 'must name the same labels' }).waitFor();
+  await page.getByRole('button', { name: 'Remove template sample-frame.glb' }).click();
+  await page.getByRole('status').filter({ hasText: 'Removed the template' }).waitFor();
+  assert.equal(await list.count(), 2);
+  await page.getByRole('button', { name: 'Label from templates' }).click();
+  await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor({ timeout: 120000 });
+  const truth = psbTruth(48);
+  const transferred = agreement(await page.evaluate(() => window.lunette.seg()), truth);
+  assert.ok(transferred >= 0.95, `front/temple of 48 from 41 and 42: ${transferred.toFixed(4)}`);
+  // One seed with the true label on a wrong face, then Segment: the carried seeds give way.
+  const labels = await page.evaluate(() => window.lunette.seg());
+  const wrong = labels.flatMap((l, f) => (l !== truth[f] ? [f] : []));
+  const face = wrong[Math.floor(wrong.length / 2)];
+  const correction = { labels: ['front', 'temple'], seeds: [{ face, label: truth[face] }] };
+  await page.locator('#seeds-file').setInputFiles({ name: 'fix.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(correction)) });
+  await page.getByRole('status').filter({ hasText: 'Loaded 1 seeds' }).waitFor();
+  assert.ok((await page.evaluate(() => window.lunette.carried())).length >= 20, 'the carried seeds stay');
+  await page.getByRole('button', { name: 'Segment' }).click();
+  await page.getByRole('status').filter({ hasText: 'Segmented' }).waitFor({ timeout: 60000 });
+  const corrected = agreement(await page.evaluate(() => window.lunette.seg()), truth);
+  console.log(`48 from 41 and 42: ${transferred.toFixed(4)}, after one correction ${corrected.toFixed(4)} (${wrong.length} wrong faces before)`);
+  assert.ok(corrected > transferred, `one correction: ${transferred.toFixed(4)} → ${corrected.toFixed(4)}`);
+  // The library survives a reload.
+  await page.reload();
+  await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
+  assert.equal(await list.count(), 2);
+  await list.filter({ hasText: 'round frame' }).waitFor();
+  page.off('dialog', answer);
 });
 
 test('opening 41.glb shows its counts', async () => {
