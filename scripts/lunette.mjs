@@ -1,5 +1,6 @@
 // The `lunette` command line on the wasm build: `npm run lunette -- info MESH`.
 import fs from 'node:fs';
+import path from 'node:path';
 import { createRequire } from 'node:module';
 
 const require = createRequire(import.meta.url);
@@ -7,7 +8,7 @@ const wasm = require('../www/pkg-node/lunette.js');
 
 const io = {
   read: (path) => new Uint8Array(fs.readFileSync(path)),
-  write: (path, bytes) => fs.writeFileSync(path, bytes),
+  write: (file, bytes) => { fs.mkdirSync(path.dirname(file), { recursive: true }); fs.writeFileSync(file, bytes); },
   listDir: (path) => fs.readdirSync(path).sort(),
   stdout: (text) => fs.writeSync(1, text),
   stderr: (text) => fs.writeSync(2, text),

@@ -1,15 +1,22 @@
 //! Native command line: `lunette info|spectrum|segment|…`, see `lunette --help`.
 
+use indicatif::{ProgressBar, ProgressStyle};
 use lunette::cli::{run, Io};
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 
-struct NativeIo;
+/// Files, the standard streams, and a progress bar on stderr when it is a terminal.
+struct NativeIo {
+    bar: Option<ProgressBar>,
+}
 
 impl Io for NativeIo {
     fn read(&mut self, path: &str) -> Result<Vec<u8>, String> {
         std::fs::read(path).map_err(|e| format!("{path}: {e}"))
     }
     fn write(&mut self, path: &str, bytes: &[u8]) -> Result<(), String> {
+        if let Some(dir) = std::path::Path::new(path).parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
         std::fs::write(path, bytes).map_err(|e| format!("{path}: {e}"))
     }
     fn list_dir(&mut self, path: &str) -> Result<Vec<String>, String> {
@@ -22,11 +29,29 @@ impl Io for NativeIo {
         let _ = std::io::stdout().write_all(text.as_bytes());
     }
     fn stderr(&mut self, text: &str) {
-        let _ = std::io::stderr().write_all(text.as_bytes());
+        match &self.bar {
+            Some(bar) => bar.suspend(|| std::io::stderr().write_all(text.as_bytes())).unwrap_or(()),
+            None => std::io::stderr().write_all(text.as_bytes()).unwrap_or(()),
+        }
+    }
+    fn progress(&mut self, done: usize, total: usize, name: &str) {
+        if total < 2 || !std::io::stderr().is_terminal() {
+            return;
+        }
+        let bar = self.bar.get_or_insert_with(|| {
+            let bar = ProgressBar::new(total as u64);
+            bar.set_style(ProgressStyle::with_template("{bar:30} {pos}/{len} {elapsed} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+            bar
+        });
+        bar.set_position(done as u64);
+        bar.set_message(name.to_string());
+        if done == total {
+            bar.finish_and_clear();
+        }
     }
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    std::process::exit(run(&args, &mut NativeIo));
+    std::process::exit(run(&args, &mut NativeIo { bar: None }));
 }

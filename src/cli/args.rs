@@ -70,13 +70,22 @@ pub enum Command {
         /// Or the preceding source's seeds (JSON), segmented first.
         #[arg(long = "source-seeds")]
         source_seeds: Vec<String>,
+        /// The meshes to label (several: each to --out-dir/<stem>.seg, the templates
+        /// prepared once).
+        #[arg(long = "target", required = true, num_args = 1..)]
+        targets: Vec<String>,
+        /// The labels of a single target, one per input face.
         #[arg(long)]
-        target: String,
+        out: Option<String>,
+        /// A folder for each target's <stem>.seg (made if missing).
         #[arg(long)]
-        out: String,
+        out_dir: Option<String>,
         /// Write one confidence in [0, 1] per input face (low: likely wrong).
         #[arg(long)]
         confidence_out: Option<String>,
+        /// A folder for each target's <stem>.txt of confidences.
+        #[arg(long)]
+        confidence_out_dir: Option<String>,
         /// fmap (functional map between the spectra, the best measured), copy (nearest face
         /// after rigid alignment), nearest or eigen (seeds carried after rigid alignment: known
         /// to be worse on frames of other proportions; kept for comparison).

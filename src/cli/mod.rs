@@ -9,6 +9,7 @@ mod segment;
 mod info;
 mod memory;
 mod subdivide;
+mod train;
 mod transfer;
 mod spectrum;
 
@@ -22,6 +23,8 @@ pub trait Io {
     fn list_dir(&mut self, path: &str) -> Result<Vec<String>, String>;
     fn stdout(&mut self, text: &str);
     fn stderr(&mut self, text: &str);
+    /// `done` of `total` items, the next being `name`: a host with a terminal may show it.
+    fn progress(&mut self, _done: usize, _total: usize, _name: &str) {}
 }
 
 /// Runs the command line `args` (without the program name); returns the exit code.
@@ -44,12 +47,13 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
-        Command::Transfer { target, out, confidence_out, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
-            let args = transfer::TransferArgs { sources: &sources, target: &target, out: &out, confidence_out: confidence_out.as_deref(), rule: &rule, timings };
+        Command::Transfer { targets, out, out_dir, confidence_out, confidence_out_dir, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
+            let (out, out_dir, confidence_out, confidence_out_dir) = (out.as_deref(), out_dir.as_deref(), confidence_out.as_deref(), confidence_out_dir.as_deref());
+            let args = transfer::TransferArgs { sources: &sources, targets: &targets, out, out_dir, confidence_out, confidence_out_dir, rule: &rule, timings };
             transfer::run(&args, io)
         }),
-        Command::Train { meshes, labels, names, out } => transfer::train(&meshes, &labels, names.as_deref(), &out, io),
-        Command::Apply { model, mesh, out } => transfer::apply(&model, &mesh, &out, io),
+        Command::Train { meshes, labels, names, out } => train::train(&meshes, &labels, names.as_deref(), &out, io),
+        Command::Apply { model, mesh, out } => train::apply(&model, &mesh, &out, io),
         Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
         Command::Spectrum { mesh, k, out, vectors, timings, matrices } => {
             let (out, vectors, matrices) = (out.as_deref(), vectors.as_deref(), matrices.as_deref());

@@ -1,11 +1,11 @@
 use super::{load_mesh_file, read_labels, write_labels, Io};
-use crate::learn::TrainedModel;
+use crate::mesh::LoadedMesh;
 use crate::segment::{Method, Seeds, Segmenter};
-use crate::transfer::{transfer_labels, Template, TransferRule};
+use crate::transfer::{transfer_labels, Template, TransferRule, Transferred};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
 
-fn prepare(path: &str, io: &mut dyn Io) -> Result<Segmenter, String> {
+pub(super) fn prepare(path: &str, io: &mut dyn Io) -> Result<Segmenter, String> {
     let mesh = load_mesh_file(path, io)?;
     Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{path}: {e}"))
 }
@@ -35,24 +35,100 @@ fn template_labels(s: &Segmenter, source: &TemplateLabels, io: &mut dyn Io) -> R
 pub struct TransferArgs<'a> {
     /// Each template mesh with where its labels come from.
     pub sources: &'a [(String, TemplateLabels)],
-    pub target: &'a str,
-    pub out: &'a str,
+    pub targets: &'a [String],
+    /// The labels of a single target.
+    pub out: Option<&'a str>,
+    /// Or a folder for every target's `<stem>.seg`.
+    pub out_dir: Option<&'a str>,
     pub confidence_out: Option<&'a str>,
+    pub confidence_out_dir: Option<&'a str>,
     pub rule: &'a str,
     pub timings: bool,
 }
 
-/// Labels the target from the labelled (or seeded) templates; writes its labels (and, if asked,
-/// one confidence in [0, 1] per input face).
+/// The prepared templates, with their labels per welded face.
+struct Templates {
+    prepared: Vec<(Segmenter, Vec<u32>)>,
+    classes: usize,
+    seconds: f64,
+}
+
+/// Labels every target from the labelled (or seeded) templates, prepared once; writes each
+/// target's labels (and, if asked, one confidence in [0, 1] per input face). A target that
+/// fails is reported by name and the others still get labelled; the run then fails.
 pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
-    let start = Instant::now();
     let rule: TransferRule = args.rule.parse()?;
+    let outputs = output_paths(args)?;
+    let templates = prepare_templates(args.sources, io)?;
+    let total = args.targets.len();
+    let mut failed = Vec::new();
+    let mut done = 0;
+    let mut finish = |i: usize, labelled: Result<Labelled, String>, io: &mut dyn Io| {
+        let target = &args.targets[i];
+        done += 1;
+        io.progress(done, total, target);
+        let (out, confidence) = &outputs[i];
+        match labelled.and_then(|l| write_target(&l, target, out, confidence.as_deref(), io)) {
+            Ok(json) if args.timings => io.stderr(&format!("{json}\n")),
+            Ok(_) => {}
+            Err(e) => {
+                io.stderr(&format!("{target}: not labelled: {e}\n"));
+                failed.push(target.clone());
+            }
+        }
+    };
+    io.progress(0, total, &args.targets[0]);
+    label_targets(&templates, args.targets, rule, io, &mut finish);
+    match failed.len() {
+        0 => Ok(()),
+        n => Err(format!("{n} of {} targets could not be labelled: {}", args.targets.len(), failed.join(", "))),
+    }
+}
+
+/// Where each target's labels and confidence go: `--out` for a single target, else
+/// `--out-dir/<stem>.seg` (refusing two targets of one stem).
+fn output_paths(args: &TransferArgs) -> Result<Vec<(String, Option<String>)>, String> {
+    if args.targets.is_empty() {
+        return Err("give at least one --target".into());
+    }
     if args.sources.is_empty() {
         return Err("give at least one --source with its --source-labels or --source-seeds".into());
     }
+    let several = args.targets.len() > 1;
+    if several && (args.out.is_some() || args.confidence_out.is_some()) {
+        return Err(format!("{} targets: give --out-dir (and --confidence-out-dir), not --out", args.targets.len()));
+    }
+    let mut seen = std::collections::HashMap::new();
+    args.targets
+        .iter()
+        .map(|t| {
+            let stem = stem_of(t);
+            if let Some(other) = seen.insert(stem.clone(), t) {
+                return Err(format!("{other} and {t} would both write {stem}.seg"));
+            }
+            let out = match (args.out, args.out_dir) {
+                (Some(out), _) => out.to_string(),
+                (None, Some(dir)) => format!("{dir}/{stem}.seg"),
+                (None, None) => return Err("give --out (one target) or --out-dir".into()),
+            };
+            let confidence = args.confidence_out.map(String::from).or_else(|| args.confidence_out_dir.map(|d| format!("{d}/{stem}.txt")));
+            Ok((out, confidence))
+        })
+        .collect()
+}
+
+/// A file's name without its folder and last extension.
+fn stem_of(path: &str) -> String {
+    let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
+    name.rsplit_once('.').map_or(name, |(s, _)| s).to_string()
+}
+
+/// Prepares each template and its labels, refusing templates that name labels differently.
+fn prepare_templates(sources: &[(String, TemplateLabels)], io: &mut dyn Io) -> Result<Templates, String> {
+    let start = Instant::now();
     let mut prepared = Vec::new();
     let mut names: Option<(String, Vec<String>)> = None;
-    for (path, labels) in args.sources {
+    for (path, labels) in sources {
         let s = prepare(path, io)?;
         let (l, n) = template_labels(&s, labels, io)?;
         if let Some(n) = n {
@@ -64,28 +140,92 @@ pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
         prepared.push((s, l));
     }
     let classes = prepared.iter().flat_map(|(_, l)| l.iter().copied()).max().unwrap_or(0) as usize + 1;
-    let prepared_sources = start.elapsed().as_secs_f64();
-    let target = prepare(args.target, io)?;
-    let prepared_target = start.elapsed().as_secs_f64();
-    let templates: Vec<Template> = prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
-    let result = transfer_labels(&templates, classes, &target, rule).map_err(|e| e.to_string())?;
-    write_labels(&target, &result.labels, args.out, io)?;
-    if let Some(path) = args.confidence_out {
-        let text: String = target.mesh.to_input_faces(&result.confidence, 0.0).iter().map(|c| format!("{c:.4}\n")).collect();
+    Ok(Templates { prepared, classes, seconds: start.elapsed().as_secs_f64() })
+}
+
+/// One target labelled: its prepared mesh, the result, and seconds spent preparing it (the
+/// spectrum) and in all.
+struct Labelled {
+    target: Segmenter,
+    result: Transferred,
+    templates: usize,
+    rule: TransferRule,
+    seconds: (f64, f64),
+    template_seconds: f64,
+}
+
+/// Labels the loaded target `mesh` from `templates`.
+fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule) -> Result<Labelled, String> {
+    let start = Instant::now();
+    let target = Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| e.to_string())?;
+    let prepared = start.elapsed().as_secs_f64();
+    let list: Vec<Template> = templates.prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
+    let result = transfer_labels(&list, templates.classes, &target, rule).map_err(|e| e.to_string())?;
+    Ok(Labelled { target, result, templates: list.len(), rule, seconds: (prepared, start.elapsed().as_secs_f64()), template_seconds: templates.seconds })
+}
+
+/// Labels every target, calling `finish(index, labelled, io)` as each is done (in any order):
+/// the meshes are read here, in order, and labelled on every core the machine has.
+fn label_targets(templates: &Templates, targets: &[String], rule: TransferRule, io: &mut dyn Io, finish: &mut dyn FnMut(usize, Result<Labelled, String>, &mut dyn Io)) {
+    let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(targets.len());
+    if workers < 2 || cfg!(target_arch = "wasm32") {
+        for (i, t) in targets.iter().enumerate() {
+            let labelled = load_mesh_file(t, io).and_then(|mesh| label_target(templates, mesh, rule));
+            finish(i, labelled, io);
+        }
+        return;
+    }
+    let (jobs, queue) = std::sync::mpsc::sync_channel::<(usize, LoadedMesh)>(workers);
+    let queue = std::sync::Mutex::new(queue);
+    let (results, done) = std::sync::mpsc::channel::<(usize, Result<Labelled, String>)>();
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            let (queue, results) = (&queue, results.clone());
+            scope.spawn(move || loop {
+                // The queue is locked only while taking a job, not while labelling it.
+                let job = match queue.lock() {
+                    Ok(q) => q.recv(),
+                    Err(_) => return,
+                };
+                let Ok((i, mesh)) = job else { return };
+                let _ = results.send((i, label_target(templates, mesh, rule)));
+            });
+        }
+        drop(results);
+        for (i, t) in targets.iter().enumerate() {
+            match load_mesh_file(t, io) {
+                Ok(mesh) => {
+                    let _ = jobs.send((i, mesh));
+                }
+                Err(e) => finish(i, Err(e), io),
+            }
+            while let Ok((i, labelled)) = done.try_recv() {
+                finish(i, labelled, io);
+            }
+        }
+        drop(jobs);
+        for (i, labelled) in done.iter() {
+            finish(i, labelled, io);
+        }
+    });
+}
+
+/// Writes a labelled target's files; returns its `--timings` JSON.
+fn write_target(l: &Labelled, target: &str, out: &str, confidence: Option<&str>, io: &mut dyn Io) -> Result<serde_json::Value, String> {
+    let s = &l.target;
+    write_labels(s, &l.result.labels, out, io)?;
+    if let Some(path) = confidence {
+        let text: String = s.mesh.to_input_faces(&l.result.confidence, 0.0).iter().map(|c| format!("{c:.4}\n")).collect();
         io.write(path, text.as_bytes())?;
     }
-    if args.timings {
-        let uncertain: f64 = (0..target.areas.len()).filter(|&f| result.confidence[f] < 0.5).map(|f| target.areas[f]).sum::<f64>() / target.areas.iter().sum::<f64>();
-        let json = serde_json::json!({
-            "rule": rule.name(), "templates": templates.len(), "fusion": "mean of the templates' label distributions",
-            "source": prepared_sources, "target_spectrum": prepared_target - prepared_sources,
-            "transfer_and_segment": start.elapsed().as_secs_f64() - prepared_target,
-            "total": start.elapsed().as_secs_f64(), "seeds": result.seeds.len(), "uncertain_share": uncertain,
-            "stages": result.timings,
-        });
-        io.stderr(&format!("{json}\n"));
-    }
-    Ok(())
+    let uncertain: f64 = (0..s.areas.len()).filter(|&f| l.result.confidence[f] < 0.5).map(|f| s.areas[f]).sum::<f64>() / s.areas.iter().sum::<f64>();
+    let (prepared, total) = l.seconds;
+    Ok(serde_json::json!({
+        "target": target, "rule": l.rule.name(), "templates": l.templates, "fusion": "mean of the templates' label distributions",
+        "source": l.template_seconds, "target_spectrum": prepared, "transfer_and_segment": total - prepared,
+        "total": l.template_seconds + total, "seeds": l.result.seeds.len(), "uncertain_share": uncertain,
+        "stages": l.result.timings,
+    }))
 }
 
 /// Pairs each `--source` with the `--source-labels` or `--source-seeds` that follows it, in the
@@ -124,32 +264,3 @@ pub fn pair_sources(args: &[String]) -> Result<Vec<(String, TemplateLabels)>, St
         .collect()
 }
 
-/// Trains a model on pairs of meshes and `.seg` labels; writes it as JSON.
-pub fn train(meshes: &[String], labels: &[String], names: Option<&[String]>, out: &str, io: &mut dyn Io) -> Result<(), String> {
-    if meshes.len() != labels.len() || meshes.is_empty() {
-        return Err(format!("give one --labels per --mesh ({} meshes, {} label files)", meshes.len(), labels.len()));
-    }
-    let mut prepared = Vec::new();
-    for (mesh, seg) in meshes.iter().zip(labels) {
-        let s = prepare(mesh, io)?;
-        let l = read_labels(&s, seg, io)?;
-        prepared.push((s, l));
-    }
-    let classes = prepared.iter().flat_map(|(_, l)| l.iter().copied()).max().unwrap_or(0) as usize + 1;
-    let names: Vec<String> = match names {
-        Some(n) if n.len() == classes => n.to_vec(),
-        Some(n) => return Err(format!("{} label names for {classes} labels", n.len())),
-        None => (0..classes).map(|i| format!("label{i}")).collect(),
-    };
-    let examples: Vec<(&Segmenter, &[u32])> = prepared.iter().map(|(s, l)| (s, l.as_slice())).collect();
-    let model = TrainedModel::train(&examples, names).map_err(|e| e.to_string())?;
-    io.write(out, model.to_json().as_bytes())
-}
-
-/// Labels a mesh with a trained model.
-pub fn apply(model: &str, mesh: &str, out: &str, io: &mut dyn Io) -> Result<(), String> {
-    let model = TrainedModel::from_json(&String::from_utf8_lossy(&io.read(model)?)).map_err(|e| format!("{model}: {e}"))?;
-    let s = prepare(mesh, io)?;
-    let labels = model.apply(&s).map_err(|e| e.to_string())?;
-    write_labels(&s, &labels, out, io)
-}

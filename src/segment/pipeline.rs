@@ -7,7 +7,7 @@ use crate::mesh::LoadedMesh;
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
-use std::cell::OnceCell;
+use std::sync::OnceLock;
 
 /// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
@@ -34,17 +34,17 @@ fn report_mlp() -> MlpOptions {
 /// again is fast). The default method never needs the spectrum.
 pub struct Segmenter {
     pub mesh: LoadedMesh,
-    eigen: OnceCell<Eigen>,
+    eigen: OnceLock<Eigen>,
     options: EigsOptions,
     /// The crease-aware face graph the default method walks on.
     pub graph: FaceGraph,
     pub areas: Vec<f64>,
-    lai_graph: OnceCell<FaceGraph>,
-    abs_features: OnceCell<DMatrix<f64>>,
+    lai_graph: OnceLock<FaceGraph>,
+    abs_features: OnceLock<DMatrix<f64>>,
     /// `graph` as Dijkstra steps: with the cores' crease detour, and plain surface lengths.
-    core_steps: OnceCell<CreaseSteps>,
-    surface_steps: OnceCell<CreaseSteps>,
-    basis: OnceCell<SpectralBasis>,
+    core_steps: OnceLock<CreaseSteps>,
+    surface_steps: OnceLock<CreaseSteps>,
+    basis: OnceLock<SpectralBasis>,
 }
 
 impl Segmenter {
@@ -53,7 +53,7 @@ impl Segmenter {
         let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceCell::new(), options, graph, areas, lai_graph: OnceCell::new(), abs_features: OnceCell::new(), core_steps: OnceCell::new(), surface_steps: OnceCell::new(), basis: OnceCell::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.

@@ -112,3 +112,24 @@ fn templates_with_other_label_names_are_refused() {
     assert_eq!(lunette(&cmd, &mut io), 1);
     assert!(io.err.contains("--source-labels or --source-seeds"), "{}", io.err);
 }
+
+#[test]
+fn several_targets_are_labelled_in_one_call_and_a_bad_one_does_not_stop_the_others() {
+    let mut io = DiskIo::default();
+    io.written.insert("broken.off".into(), b"OFF\n3 1 0\n0 0 0\n".to_vec());
+    let template = format!("--source {DATA}/off/41.off --source-labels {DATA}/semantic/41.lab");
+    let cmd = format!("transfer {template} --target {DATA}/off/47.off broken.off {DATA}/off/48.off --out-dir cat --confidence-out-dir conf --timings");
+    assert_eq!(lunette(&cmd, &mut io), 1, "a target that cannot be read fails the run");
+    assert!(io.err.contains("broken.off: not labelled") && io.err.contains("1 of 3 targets could not be labelled: broken.off"), "{}", io.err);
+    let summaries: Vec<serde_json::Value> = io.err.lines().filter_map(|l| serde_json::from_str(l).ok()).collect();
+    assert_eq!(summaries.len(), 2, "one JSON summary per labelled target: {}", io.err);
+    for id in [47, 48] {
+        let mut alone = DiskIo::default();
+        assert_eq!(lunette(&format!("transfer {template} --target {DATA}/off/{id}.off --out one.seg"), &mut alone), 0, "{}", alone.err);
+        assert_eq!(io.written[&format!("cat/{id}.seg")], alone.written["one.seg"], "{id}: the same labels as a call of its own");
+        assert!(io.written.contains_key(&format!("conf/{id}.txt")));
+    }
+    let mut io = DiskIo::default();
+    assert_eq!(lunette(&format!("transfer {template} --target {DATA}/off/47.off {DATA}/off/48.off --out t.seg"), &mut io), 1);
+    assert!(io.err.contains("give --out-dir"), "{}", io.err);
+}
