@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The benchmarks: the spectrum (native, wasm in Node, scipy's ARPACK), then the pipeline.
+# The benchmarks: the spectrum (native, wasm in Node, scipy's ARPACK), the pipeline, the page,
+# and a catalogue of frames labelled in one call.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -15,3 +16,4 @@ fi
 node bench/spectrum.mjs "$@"
 node bench/segment.mjs
 node bench/page.mjs
+node bench/catalogue.mjs

@@ -5,6 +5,8 @@ import * as store from './store.js';
 import * as library from './templates.js';
 import { GREY, labelColour, colourOf } from './colours.js';
 import { SpectrumJob } from './spectrum.js';
+import * as pieces from './pieces.js';
+import { wireCanvas } from './canvas.js';
 
 const SAMPLE_RESOLUTION = 120;
 /** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
@@ -22,6 +24,8 @@ const state = {
   spectrum: null, awaitingSpectrum: false,
   // Counts requests that wait before reaching the worker, so that Cancel can drop them.
   requests: 0,
+  // The piece (#F) and named part (#F) of each face, faces per piece, faces to highlight.
+  pieces: null, faceParts: null, pieceFaces: null, highlight: null,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -64,6 +68,7 @@ function paint() {
     const c = state.result ? colourOf(state.result[f], strength) : GREY;
     rgb.set(c, f * 3);
   }
+  if (state.highlight) for (const f of state.highlight) rgb.set([255, 0, 200], f * 3);
   for (const [face, label] of state.carried) rgb.set(labelColour(label).map((v) => Math.round(v * 0.8)), face * 3);
   for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
@@ -183,7 +188,7 @@ function startWorker() {
     else if (data.type === 'labels') {
       state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
-      renderResult(); paint(); persist(); say('Segmented.');
+      showUnseeded(); renderResult(); paint(); persist(); say('Segmented.');
     } else if (data.type === 'transferred') {
       checkpoint();
       state.labels = state.transferNames;
@@ -192,7 +197,7 @@ function startWorker() {
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
       state.uncertain = data.confidence ? Uint8Array.from(data.confidence, (c) => (c < 0.5 ? 1 : 0)) : null;
-      renderPalette(); renderResult(); paint(); persist();
+      showUnseeded(); renderPalette(); renderResult(); paint(); persist();
       const from = data.templates === 1 ? 'the template' : `${data.templates} templates`;
       say(`Labelled from ${from}: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
     } else if (data.type === 'error') {
@@ -240,6 +245,7 @@ async function show(mesh, source) {
   state.source = source;
   state.view.set_mesh(mesh);
   showStats(mesh);
+  showParts(mesh);
   const saved = await store.load(fingerprint());
   if (saved && state.mesh === mesh) {
     state.labels = saved.labels;
@@ -253,6 +259,35 @@ async function show(mesh, source) {
   paint();
   startWorker();
   startSpectrum(source);
+}
+
+/** Keeps the file's pieces and named parts; lists the parts when there are several. */
+function showParts(mesh) {
+  state.pieces = mesh.face_pieces();
+  state.faceParts = mesh.face_parts();
+  state.pieceFaces = null;
+  state.highlight = null;
+  $('#unseeded').hidden = true;
+  const parts = mesh.parts();
+  $('#parts-section').hidden = parts.length < 2;
+  $('#parts-title').textContent = `Parts (${parts.length})`;
+  pieces.renderParts($('#parts'), parts, (i) => {
+    checkpoint();
+    state.faceParts.forEach((p, f) => { if (p === i) state.seeds.set(f, state.current); });
+    paint(); persist();
+    say(`Seeded the part ${parts[i].name} as ${state.labels[state.current]}.`);
+  });
+}
+
+/** After labels: says how many pieces no seed touched (they took the nearest piece's label). */
+function showUnseeded() {
+  const ids = new Set(pieces.unseededPieces(state.pieces, [state.seeds, state.carried]));
+  const total = new Set(state.pieces).size;
+  state.unseededFaces = [...state.pieces.keys()].filter((f) => ids.has(state.pieces[f]));
+  state.highlight = null;
+  $('#show-unseeded').setAttribute('aria-pressed', 'false');
+  $('#unseeded').hidden = ids.size === 0;
+  $('#unseeded-text').textContent = `${ids.size} of ${total} pieces had no seed and took the label of the nearest piece: check them.`;
 }
 
 function segment() {
@@ -397,118 +432,6 @@ async function openFiles(fileList) {
   }
 }
 
-async function pickAt(event) {
-  const canvas = $('#view');
-  const rect = canvas.getBoundingClientRect();
-  const x = Math.floor((event.clientX - rect.left) * canvas.width / rect.width);
-  const y = Math.floor((event.clientY - rect.top) * canvas.height / rect.height);
-  return state.view.pick(x, y);
-}
-
-/** Faces within the brush of the face under the pointer: the brush's screen radius turned
- *  into model units at the picked face's depth. */
-function facesInBrush(face) {
-  const radius = Number($('#brush').value);
-  if (radius === 0) return [face];
-  const c = state.centroids;
-  const [x, y, z] = [c[3 * face], c[3 * face + 1], c[3 * face + 2]];
-  const canvas = $('#view');
-  const [u] = state.view.project(x, y, z);
-  // Model units per CSS pixel here: probe a small step along x on screen.
-  const step = 1e-3 * state.view.model_size();
-  const [u2] = state.view.project(x + step, y, z);
-  const perPixel = step / Math.max(1e-9, Math.abs(u2 - u) * canvas.clientWidth);
-  const r2 = (radius * perPixel) ** 2;
-  const out = [];
-  for (let f = 0; f < c.length / 3; f++) {
-    const dx = c[3 * f] - x, dy = c[3 * f + 1] - y, dz = c[3 * f + 2] - z;
-    if (dx * dx + dy * dy + dz * dz <= r2) out.push(f);
-  }
-  return out;
-}
-
-function wireCanvas() {
-  const canvas = $('#view');
-  const ring = $('#brush-ring');
-  let drag = null;
-  let painting = Promise.resolve();
-  const apply = (face, erase, label) => {
-    for (const f of facesInBrush(face)) { if (erase) state.seeds.delete(f); else state.seeds.set(f, label); }
-    paint();
-  };
-  const paintAt = (e, erase, label) => {
-    painting = painting.then(async () => { const face = await pickAt(e); if (face >= 0) apply(face, erase, label); });
-    return painting;
-  };
-  // Two fingers pinch to zoom and move together to pan; one finger paints or orbits like a mouse.
-  const touches = new Map();
-  let pinch = null;
-  const spread = () => { const [a, b] = [...touches.values()]; return { d: Math.hypot(a.x - b.x, a.y - b.y), x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 }; };
-  canvas.addEventListener('pointerdown', (e) => {
-    if (e.pointerType !== 'touch') return;
-    touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
-    if (touches.size === 2) { drag = null; pinch = spread(); }
-  }, true);
-  canvas.addEventListener('pointermove', (e) => {
-    if (!touches.has(e.pointerId)) return;
-    touches.set(e.pointerId, { x: e.clientX, y: e.clientY });
-    if (touches.size === 2 && pinch) {
-      const now = spread();
-      state.view.zoom(pinch.d / Math.max(1, now.d));
-      state.view.pan(now.x - pinch.x, now.y - pinch.y);
-      pinch = now;
-      draw();
-    }
-  }, true);
-  const lift = (e) => { touches.delete(e.pointerId); if (touches.size < 2) pinch = null; };
-  canvas.addEventListener('pointerup', lift, true);
-  canvas.addEventListener('pointercancel', lift, true);
-  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
-  canvas.addEventListener('pointerdown', async (e) => {
-    if (pinch) return;
-    canvas.setPointerCapture(e.pointerId);
-    const erase = e.button === 2 || e.altKey;
-    const navigate = e.button === 1 || e.shiftKey;
-    drag = { x: e.clientX, y: e.clientY, mode: navigate ? (e.button === 1 ? 'pan' : 'orbit') : 'pending', erase, label: state.current };
-    if (drag.mode !== 'pending') return;
-    // Painting starts on the frame, orbiting off it: decided once, so neither turns into the other.
-    const d = drag;
-    const face = await pickAt(e);
-    if (drag !== d) { if (face >= 0) { checkpoint(); apply(face, d.erase, d.label); persist(); } return; }
-    d.mode = face >= 0 ? 'paint' : 'orbit';
-    if (d.mode === 'paint') { checkpoint(); apply(face, d.erase, d.label); }
-  });
-  canvas.addEventListener('pointermove', (e) => {
-    const rect = canvas.getBoundingClientRect();
-    const radius = Number($('#brush').value);
-    ring.hidden = radius === 0;
-    ring.style.left = `${e.clientX - rect.left}px`; ring.style.top = `${e.clientY - rect.top}px`;
-    ring.style.width = ring.style.height = `${2 * radius}px`;
-    if (!drag || pinch) return;
-    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
-    if (drag.mode === 'paint') { paintAt(e, drag.erase, drag.label); return; }
-    if (drag.mode === 'orbit') state.view.orbit(dx, dy);
-    else if (drag.mode === 'pan') state.view.pan(dx, dy);
-    drag.x = e.clientX; drag.y = e.clientY;
-    draw();
-  });
-  canvas.addEventListener('pointerup', async () => {
-    const d = drag; drag = null;
-    if (d?.mode === 'paint') { await painting; persist(); }
-  });
-  canvas.addEventListener('pointerleave', () => { ring.hidden = true; });
-  canvas.addEventListener('wheel', (e) => { e.preventDefault(); state.view.zoom(Math.exp(e.deltaY * 0.001)); draw(); }, { passive: false });
-  const resize = () => {
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
-    canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
-    state.view?.resize(canvas.width, canvas.height);
-    draw();
-  };
-  new ResizeObserver(resize).observe(canvas);
-  resize();
-}
-
 function wireControls() {
   const input = $('#file');
   $('#open').addEventListener('click', () => input.click());
@@ -525,6 +448,12 @@ function wireControls() {
   const showBrush = () => { $('#brush-value').textContent = `${brush.value} px`; };
   brush.addEventListener('input', showBrush);
   $('#transfer').addEventListener('click', labelFromTemplates);
+  $('#show-unseeded').addEventListener('click', (e) => {
+    const on = e.currentTarget.getAttribute('aria-pressed') !== 'true';
+    e.currentTarget.setAttribute('aria-pressed', String(on));
+    state.highlight = on ? state.unseededFaces : null;
+    paint();
+  });
   $('#save-seeds').addEventListener('click', saveSeeds);
   $('#load-seeds').addEventListener('click', () => $('#seeds-file').click());
   $('#seeds-file').addEventListener('change', async () => { const f = $('#seeds-file').files[0]; $('#seeds-file').value = ''; if (f) loadSeeds(await f.text()); });
@@ -557,7 +486,7 @@ async function main() {
     canvas.width = Math.max(1, canvas.clientWidth * (window.devicePixelRatio || 1));
     canvas.height = Math.max(1, canvas.clientHeight * (window.devicePixelRatio || 1));
     state.view = await View.create(canvas);
-    wireCanvas();
+    wireCanvas(state, { paint, checkpoint, persist, draw });
     await show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
     say('Sample frame loaded.');
   } catch (error) {
@@ -577,6 +506,10 @@ window.lunette = {
   /** The labels per input face, as "Export labels" writes them. */
   seg: () => state.result && state.mesh.labels_to_seg(state.result).trim().split('\n').map(Number),
   carried: () => [...state.carried.entries()],
+  /** How many faces are highlighted (the pieces no seed touched, on request). */
+  highlighted: () => state.highlight?.length ?? 0,
+  /** The piece of each input face. */
+  inputPieces: () => state.mesh.labels_to_seg(state.pieces).trim().split('\n').map(Number),
   /** Seconds from the last Segment or Label from templates to its labels. */
   lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */

@@ -1,4 +1,4 @@
-use super::{read_mesh, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
+use super::{read_mesh, Part, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
 
 /// A mesh as every later stage wants it: read, welded, with its topology.
 #[derive(Debug, Clone)]
@@ -8,6 +8,8 @@ pub struct LoadedMesh {
     pub input: TriMesh,
     pub welded: Welded,
     pub topology: Topology,
+    /// The file's named parts (glTF primitives, OBJ objects), over input faces.
+    pub parts: Vec<Part>,
 }
 
 /// What `lunette info` and the page report about a loaded mesh.
@@ -18,6 +20,8 @@ pub struct MeshSummary {
     pub faces: usize,
     pub vertices: usize,
     pub components: usize,
+    /// Named parts of the file (glTF primitives, OBJ objects; 1 for other formats).
+    pub parts: usize,
     pub dropped_faces: usize,
     pub boundary_edges: usize,
     pub nonmanifold_edges: usize,
@@ -32,10 +36,10 @@ pub fn load_mesh(
     external: &dyn ExternalFiles,
     options: ReadOptions,
 ) -> Result<LoadedMesh, MeshError> {
-    let input = read_mesh(name, bytes, external, options)?;
+    let (input, parts) = read_mesh(name, bytes, external, options)?;
     let welded = weld(&input)?;
     let topology = topology(&welded.mesh);
-    Ok(LoadedMesh { name: name.to_string(), input, welded, topology })
+    Ok(LoadedMesh { name: name.to_string(), input, welded, topology, parts })
 }
 
 impl LoadedMesh {
@@ -52,6 +56,7 @@ impl LoadedMesh {
             faces: mesh.face_count(),
             vertices: mesh.vertex_count(),
             components: self.topology.components,
+            parts: self.parts.len(),
             dropped_faces: self.welded.dropped_faces(),
             boundary_edges: self.topology.boundary_edges,
             nonmanifold_edges: self.topology.nonmanifold_edges,

@@ -1,4 +1,5 @@
 use super::gltf::read_gltf;
+use super::Part;
 use super::obj::read_obj;
 use super::off::read_off;
 use super::ply::read_ply;
@@ -63,23 +64,28 @@ impl Default for ReadOptions {
 }
 
 /// Reads the mesh in `bytes`, named `name`; `external(uri)` supplies the other files a `.gltf`
-/// refers to. Returns the input triangles in file order, validated (finite, indices in range).
+/// refers to. Returns the input triangles in file order, validated (finite, indices in range),
+/// and the file's named parts (one, named after the file, for formats without parts).
 pub fn read_mesh(
     name: &str,
     bytes: &[u8],
     external: &dyn ExternalFiles,
     options: ReadOptions,
-) -> Result<TriMesh, MeshError> {
+) -> Result<(TriMesh, Vec<Part>), MeshError> {
     if bytes.is_empty() {
         return Err(MeshError::truncated("file", format!("'{name}' is empty (0 bytes)")));
     }
     let format = MeshFormat::detect(name, bytes).ok_or_else(|| MeshError::UnknownFormat(name.to_string()))?;
-    let mesh = match format {
+    let whole = |mesh: TriMesh| {
+        let parts = vec![Part { name: name.to_string(), faces: 0..mesh.faces.len() }];
+        (mesh, parts)
+    };
+    let (mesh, parts) = match format {
         MeshFormat::Gltf | MeshFormat::Glb => read_gltf(bytes, external)?,
-        MeshFormat::Off => read_off(bytes)?,
+        MeshFormat::Off => whole(read_off(bytes)?),
         MeshFormat::Obj => read_obj(bytes)?,
-        MeshFormat::Stl => read_stl(bytes)?,
-        MeshFormat::Ply => read_ply(bytes)?,
+        MeshFormat::Stl => whole(read_stl(bytes)?),
+        MeshFormat::Ply => whole(read_ply(bytes)?),
     };
     if mesh.faces.len() > options.max_faces {
         return Err(MeshError::TooLarge { faces: mesh.faces.len(), limit: options.max_faces });
@@ -88,5 +94,5 @@ pub fn read_mesh(
     if mesh.faces.is_empty() {
         return Err(MeshError::Empty);
     }
-    Ok(mesh)
+    Ok((mesh, parts))
 }

@@ -62,6 +62,30 @@ impl MeshHandle {
         Ok(crate::mesh::write_glb(&self.mesh.welded.mesh, Some((labels, &export))))
     }
 
+    /// The file's named parts, in file order, as `[{name, faces}]` (faces: how many input faces).
+    pub fn parts(&self) -> Result<JsValue, JsError> {
+        let list: Vec<(&str, usize)> = self.mesh.parts.iter().map(|p| (p.name.as_str(), p.faces.len())).collect();
+        let out = js_sys::Array::new();
+        for (name, faces) in list {
+            let o = js_sys::Object::new();
+            js_sys::Reflect::set(&o, &"name".into(), &name.into()).map_err(|_| JsError::new("parts"))?;
+            js_sys::Reflect::set(&o, &"faces".into(), &(faces as u32).into()).map_err(|_| JsError::new("parts"))?;
+            out.push(&o);
+        }
+        Ok(out.into())
+    }
+
+    /// The part (index into `parts`) of each welded face, #F.
+    pub fn face_parts(&self) -> Vec<u32> {
+        crate::mesh::part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize))
+    }
+
+    /// The connected piece of each welded face, #F (pieces numbered from 0).
+    pub fn face_pieces(&self) -> Vec<u32> {
+        let component = &self.mesh.topology.vertex_component;
+        self.mesh.welded.mesh.faces.iter().map(|f| component[f[0] as usize]).collect()
+    }
+
     /// #F×3 face centroids of the welded mesh, flattened.
     pub fn centroids(&self) -> Vec<f32> {
         self.mesh.welded.mesh.centroids().iter().flatten().map(|&c| c as f32).collect()

@@ -265,6 +265,60 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   page.off('dialog', answer);
 });
 
+test('a real frame in many pieces: parts listed by name, seeded, segmented like its truth', async () => {
+  const { page } = browser;
+  const dir = path.join(shared, 'real-frames/plastic-sunglasses');
+  await page.locator('#file').setInputFiles(['scene.gltf', 'scene.bin'].map((f) => path.join(dir, f)));
+  await page.getByRole('status').filter({ hasText: 'Opened scene.gltf' }).waitFor();
+  const parts = page.getByRole('list', { name: 'Named parts' }).getByRole('listitem');
+  assert.equal(await parts.count(), 6);
+  await parts.filter({ hasText: 'Circle_0' }).waitFor();
+  const truth = fs.readFileSync(path.join(dir, 'truth.seg'), 'utf8').trim().split(/\s+/).map(Number);
+  const names = ['temple', 'front', 'lens', 'nose pad', 'hardware'];
+  const classes = Math.max(...truth) + 1;
+  const seeds = [...Array(classes).keys()].flatMap((label) => {
+    const faces = truth.flatMap((l, f) => (l === label ? [f] : []));
+    return Array.from({ length: Math.min(3, faces.length) }, (_, i) => ({ face: faces[Math.floor(((i + 0.5) * faces.length) / 3)], label }));
+  });
+  const segmentFrom = async (list) => {
+    const file = { labels: names.slice(0, classes), seeds: list };
+    await page.locator('#seeds-file').setInputFiles({ name: 'seeds.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+    await page.getByRole('status').filter({ hasText: `Loaded ${list.length} seeds` }).waitFor();
+    await page.getByRole('button', { name: 'Segment' }).click();
+    await page.getByRole('status').filter({ hasText: 'Segmented' }).waitFor({ timeout: 60000 });
+    return agreement(await page.evaluate(() => window.lunette.seg()), truth);
+  };
+  // Three seeds a class leave pieces untouched: they are counted, and shown on request.
+  await segmentFrom(seeds);
+  const note = page.locator('#unseeded-text');
+  await note.waitFor();
+  const [unseeded, total] = /(\d+) of (\d+) pieces/.exec(await note.textContent()).slice(1).map(Number);
+  assert.ok(unseeded > 0 && total > unseeded, await note.textContent());
+  const show = page.getByRole('button', { name: 'Show them' });
+  const magenta = async () => { const { pixels } = decodePng(await page.locator('#view').screenshot()); let n = 0; for (let i = 0; i < pixels.length; i += 4) if (pixels[i] > 150 && pixels[i + 1] < 90 && pixels[i + 2] > 110) n++; return n; };
+  const plain = await magenta();
+  await show.click();
+  assert.equal(await show.getAttribute('aria-pressed'), 'true');
+  assert.ok((await page.evaluate(() => window.lunette.highlighted())) > 0);
+  // The unseeded pieces are the hinges, inside the frame's corners: seen from above and behind.
+  await page.mouse.move(20, 700); await page.mouse.down(); await page.mouse.move(400, 500, { steps: 10 }); await page.mouse.up();
+  await page.waitForTimeout(300);
+  assert.ok((await magenta()) > plain + 100, 'the unseeded pieces are highlighted on screen');
+  // As a user would: a click on each piece of each part (its middle face).
+  const piece = await page.evaluate(() => window.lunette.inputPieces());
+  const groups = new Map();
+  truth.forEach((l, f) => { const key = `${piece[f]}:${l}`; if (!groups.has(key)) groups.set(key, []); groups.get(key).push(f); });
+  const everyPiece = [...groups.values()].map((faces) => ({ face: faces[faces.length >> 1], label: truth[faces[0]] }));
+  const accuracy = await segmentFrom(everyPiece);
+  assert.ok(accuracy >= 0.95, `a seed on each piece of each part (${everyPiece.length}): ${accuracy.toFixed(4)}`);
+  assert.ok(await page.locator('#unseeded').isHidden(), 'every piece has a seed');
+  // "Seed" on a named part seeds its every face.
+  const before = (await page.evaluate(() => window.lunette.seeds())).length;
+  await page.getByRole('button', { name: 'Seed part Circle_0 with the current label' }).click();
+  await page.getByRole('status').filter({ hasText: 'Seeded the part Circle_0' }).waitFor();
+  assert.ok((await page.evaluate(() => window.lunette.seeds())).length > before + 100);
+});
+
 test('opening 41.glb shows its counts', async () => {
   await browser.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
   await browser.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();

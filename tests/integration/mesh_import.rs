@@ -29,7 +29,8 @@ fn glb_matches_off() {
 #[test]
 fn split_glb_welds_to_off_connectivity() {
     let split = load("42-split.glb", shared!("psb-glasses/gltf/42-split.glb"));
-    let raw = read_mesh("42-split.glb", shared!("psb-glasses/gltf/42-split.glb"), &NoFiles, Default::default()).unwrap();
+    let (raw, parts) = read_mesh("42-split.glb", shared!("psb-glasses/gltf/42-split.glb"), &NoFiles, Default::default()).unwrap();
+    assert_eq!(parts.iter().map(|p| p.faces.len()).sum::<usize>(), raw.face_count());
     assert_eq!(raw.vertex_count(), 3 * raw.face_count(), "the split file really is split");
     assert_eq!(counts(&split), counts(&load("42.off", psb_off(42))));
     assert_eq!(split.summary().boundary_edges, 0);
@@ -187,4 +188,22 @@ fn welding_keeps_small_real_faces_whatever_the_unit() {
         .collect();
     assert_eq!(kept, vec![m.welded.mesh.face_count(); 3], "faces kept at ×0.001, ×1, ×1000");
     assert!(m.welded.dropped_faces() <= 30, "{} of 30168 faces dropped", m.welded.dropped_faces());
+}
+
+#[test]
+fn gltf_parts_keep_their_names_and_faces() {
+    let files = FileMap(vec![("scene.bin".into(), shared!("real-frames/plastic-sunglasses/scene.bin").to_vec())]);
+    let (mesh, parts) = read_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
+    // Sketchfab names the mesh nodes "Object_4"…; the modeller's names are on their wrappers.
+    let names: Vec<&str> = parts.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names.len(), 6, "{names:?}");
+    assert!(names.contains(&"Circle_0") && names.contains(&"Plane.001_1"), "{names:?}");
+    assert_eq!(parts.last().unwrap().faces.end, mesh.face_count());
+    assert!(parts.windows(2).all(|w| w[0].faces.end == w[1].faces.start && !w[0].faces.is_empty()));
+    let (_, off) = read_mesh("41.off", psb_off(41), &NoFiles, Default::default()).unwrap();
+    assert_eq!(off, vec![lunette::mesh::Part { name: "41.off".into(), faces: 0..14028 }]);
+    let of = lunette::mesh::part_of_faces(&parts, [0, parts[1].faces.start, mesh.face_count() - 1].into_iter());
+    assert_eq!(of, vec![0, 1, 5]);
+    let loaded = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
+    assert_eq!((loaded.parts.len(), loaded.summary().parts), (6, 6));
 }

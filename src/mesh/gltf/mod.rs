@@ -4,6 +4,7 @@
 mod accessor;
 mod buffers;
 
+use super::parts::{push_part, Part};
 use super::text::fan;
 use super::{ExternalFiles, MeshError, TriMesh};
 use accessor::{read_indices, read_positions};
@@ -19,7 +20,8 @@ const HARMLESS_EXTENSIONS: &[&str] = &[
 ];
 
 /// Reads a glTF or GLB from `bytes`; `external(uri)` supplies files the JSON refers to.
-pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<TriMesh, MeshError> {
+/// Returns the triangles and one part per primitive.
+pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<(TriMesh, Vec<Part>), MeshError> {
     let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| MeshError::Gltf(e.to_string()))?;
     if let Some(ext) = unchecked.extensions_required().find(|e| !HARMLESS_EXTENSIONS.contains(e)) {
         let what = if ext == "KHR_draco_mesh_compression" { " (Draco-compressed geometry)" } else { "" };
@@ -33,35 +35,59 @@ pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<TriMesh, 
     let gltf = gltf::Gltf { document, blob };
     let buffers = buffers::load(&gltf, external)?;
     let mut mesh = TriMesh::default();
-    for (node, world) in scene_nodes(&gltf) {
+    let mut parts = Vec::new();
+    for (node, world, wrapper) in scene_nodes(&gltf) {
         if let Some(m) = node.mesh() {
             for primitive in m.primitives() {
                 let part = read_primitive(&primitive, &buffers)?;
+                let name = part_name(&node, wrapper.as_deref(), &m, &primitive, parts.len());
+                push_part(&mut parts, name, part.faces.len());
                 mesh.append(&transformed(part, &world));
             }
         }
     }
-    Ok(mesh)
+    Ok((mesh, parts))
+}
+
+/// "owner (material)": the first telling name of the node, the node wrapping it alone, or its
+/// mesh (exporters name meshes and their nodes "Object_12" and keep the modeller's name on the
+/// wrapper), else "part N"; then the material, if named.
+fn part_name(node: &gltf::Node, wrapper: Option<&str>, mesh: &gltf::Mesh, primitive: &gltf::Primitive, index: usize) -> String {
+    let telling = |name: &&str| !name.is_empty() && !is_generated_name(name);
+    let owner = [node.name(), wrapper, mesh.name()].into_iter().flatten().find(telling);
+    let owner = owner.map_or_else(|| format!("part {}", index + 1), String::from);
+    match primitive.material().name().filter(|m| telling(m)) {
+        Some(material) if material != owner => format!("{owner} ({material})"),
+        _ => owner,
+    }
 }
 
 type Matrix = [[f64; 4]; 4];
 
-/// Nodes of the default scene (or the first, or every root node) with world matrices.
-fn scene_nodes(gltf: &gltf::Gltf) -> Vec<(gltf::Node<'_>, Matrix)> {
+/// Names an exporter makes up ("Object_12", "mesh_3", "Material.001"), which tell nothing.
+fn is_generated_name(name: &str) -> bool {
+    let stem = name.trim_end_matches(|c: char| c.is_ascii_digit() || c == '_' || c == '.');
+    stem.is_empty() || ["object", "mesh", "node", "primitive", "material", "geometry"].contains(&stem.to_ascii_lowercase().as_str())
+}
+
+/// Nodes of the default scene (or the first, or every root node) with world matrices, and the
+/// name of the parent node when it holds this node alone.
+fn scene_nodes(gltf: &gltf::Gltf) -> Vec<(gltf::Node<'_>, Matrix, Option<String>)> {
     let roots: Vec<gltf::Node> = match gltf.default_scene().or_else(|| gltf.scenes().next()) {
         Some(scene) => scene.nodes().collect(),
         None => gltf.nodes().collect(),
     };
     let mut out = Vec::new();
-    let mut stack: Vec<(gltf::Node, Matrix, usize)> = roots.into_iter().map(|n| (n, IDENTITY, 0)).collect();
-    while let Some((node, parent, depth)) = stack.pop() {
+    let mut stack: Vec<(gltf::Node, Matrix, usize, Option<String>)> = roots.into_iter().map(|n| (n, IDENTITY, 0, None)).collect();
+    while let Some((node, parent, depth, wrapper)) = stack.pop() {
         // Malformed files can make the node graph cyclic; real scenes are never this deep.
         if depth > 64 || out.len() > 1 << 20 {
             continue;
         }
         let world = multiply(&parent, &local_matrix(&node));
-        stack.extend(node.children().map(|c| (c, world, depth + 1)));
-        out.push((node, world));
+        let alone = (node.children().len() == 1).then(|| node.name().map(String::from)).flatten();
+        stack.extend(node.children().map(|c| (c, world, depth + 1, alone.clone())));
+        out.push((node, world, wrapper));
     }
     out
 }
