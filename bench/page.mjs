@@ -26,7 +26,13 @@ function seedsOf(resolution) {
 
 const browser = await openPage();
 const { page } = browser;
-const status = (text, timeout = 300000) => page.getByRole('status').filter({ hasText: text }).waitFor({ timeout });
+/** Waits for the status to say `text`; fails with the page's alert if it says something else. */
+async function status(text, timeout = 300000) {
+  const said = page.getByRole('status').filter({ hasText: text });
+  const alert = page.getByRole('alert');
+  await Promise.race([said.waitFor({ timeout }), alert.waitFor({ timeout })]);
+  if (await alert.isVisible()) throw new Error(`waiting for "${text}", the page says: ${await alert.textContent()}`);
+}
 /** Seconds from `action` until `done`, as seen from here. */
 async function seconds(action, done) {
   const start = Date.now();
@@ -48,7 +54,7 @@ try {
   await open(generated(150));
   await loadSeeds(150);
   await segment();
-  const saveSeconds = await seconds(() => page.getByRole('button', { name: 'Save as template' }).click(), () => status('as a template'));
+  const saveSeconds = await seconds(() => page.getByRole('button', { name: 'Save as template' }).click(), () => status('as a template ('));
   const target = generated(260);
   const openSeconds = await open(target);
   const faces = await page.locator('[data-stat="faces"]').textContent();

@@ -220,7 +220,7 @@ function startWorker() {
 /** Starts the open mesh's spectrum in its own worker; the segmentation worker gets it when
  *  it is there. */
 function startSpectrum(source) {
-  state.spectrum?.cancel();
+  if (!state.spectrum?.keep) state.spectrum?.cancel();
   const job = new SpectrumJob(source, (fraction) => { if (state.awaitingSpectrum) setProgress('spectrum', fraction); });
   state.spectrum = job;
   job.ready.then((spectrum) => { if (state.spectrum === job) state.worker?.postMessage({ type: 'set-spectrum', ...spectrum }); }, () => {});
@@ -326,11 +326,14 @@ async function saveTemplate() {
   if (!state.result) { warn('Segment first: a template needs labels.'); return; }
   const { mesh, result, labels, source } = state;
   const file = mesh.summary().file;
+  // The save goes on if another mesh is opened meanwhile: its spectrum job is kept for it.
+  const job = state.spectrum;
+  job.keep = true;
   try {
     say(`Saving ${file} as a template…`);
-    const spectrum = await awaitSpectrum();
+    state.awaitingSpectrum = true;
+    const spectrum = await job.ready.finally(() => { state.awaitingSpectrum = false; });
     setProgress(null);
-    if (state.mesh !== mesh) return;
     await library.add({ name: file, file, faces: result.length, labels: [...labels], result: [...result], source, spectrum });
     await renderTemplates();
     say(`Saved ${file} as a template (${$('#templates').children.length} in the library).`);

@@ -86,10 +86,11 @@ pub enum Command {
         /// A folder for each target's <stem>.txt of confidences.
         #[arg(long)]
         confidence_out_dir: Option<String>,
-        /// fmap (functional map between the spectra, the best measured), copy (nearest face
-        /// after rigid alignment), nearest or eigen (seeds carried after rigid alignment: known
-        /// to be worse on frames of other proportions; kept for comparison).
-        #[arg(long, default_value = "fmap")]
+        /// auto (fmap for frames in one piece, aligned for frames in many: the best measured),
+        /// fmap (functional map between the spectra), aligned (rigid alignment, seeds where the
+        /// copied labels are clear), copy (nearest face after rigid alignment), nearest or eigen
+        /// (seeds carried after rigid alignment: known to be worse; kept for comparison).
+        #[arg(long, default_value = "auto")]
         rule: String,
         #[arg(long)]
         timings: bool,
@@ -139,7 +140,7 @@ pub enum Command {
         #[arg(long, default_value = "semantic")]
         truth: String,
         /// Rules to score, comma-separated.
-        #[arg(long, default_value = "fmap,copy,nearest", value_delimiter = ',')]
+        #[arg(long, default_value = "auto,copy,nearest", value_delimiter = ',')]
         rules: Vec<String>,
         /// One JSON line per transfer on stderr.
         #[arg(long)]

@@ -149,7 +149,6 @@ struct Labelled {
     target: Segmenter,
     result: Transferred,
     templates: usize,
-    rule: TransferRule,
     seconds: (f64, f64),
     template_seconds: f64,
 }
@@ -161,7 +160,7 @@ fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule) -> 
     let prepared = start.elapsed().as_secs_f64();
     let list: Vec<Template> = templates.prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
     let result = transfer_labels(&list, templates.classes, &target, rule).map_err(|e| e.to_string())?;
-    Ok(Labelled { target, result, templates: list.len(), rule, seconds: (prepared, start.elapsed().as_secs_f64()), template_seconds: templates.seconds })
+    Ok(Labelled { target, result, templates: list.len(), seconds: (prepared, start.elapsed().as_secs_f64()), template_seconds: templates.seconds })
 }
 
 /// Labels every target, calling `finish(index, labelled, io)` as each is done (in any order):
@@ -221,7 +220,7 @@ fn write_target(l: &Labelled, target: &str, out: &str, confidence: Option<&str>,
     let uncertain: f64 = (0..s.areas.len()).filter(|&f| l.result.confidence[f] < 0.5).map(|f| s.areas[f]).sum::<f64>() / s.areas.iter().sum::<f64>();
     let (prepared, total) = l.seconds;
     Ok(serde_json::json!({
-        "target": target, "rule": l.rule.name(), "templates": l.templates, "fusion": "mean of the templates' label distributions",
+        "target": target, "rule": l.result.rule.name(), "templates": l.templates, "fusion": "mean of the templates' label distributions",
         "source": l.template_seconds, "target_spectrum": prepared, "transfer_and_segment": total - prepared,
         "total": l.template_seconds + total, "seeds": l.result.seeds.len(), "uncertain_share": uncertain,
         "stages": l.result.timings,

@@ -33,10 +33,20 @@ const COARSE_ITERATIONS: usize = 8;
 /// Coarse candidates refined in full: near-symmetric frames leave several close contenders.
 const FINALISTS: usize = 6;
 
+/// Samples spread by area, not by face count: real frames put half their faces into tiny
+/// screws and hinges, which would otherwise decide the axes and the fit.
 fn samples(mesh: &TriMesh) -> Samples {
-    let stride = mesh.face_count().div_ceil(MAX_SAMPLES).max(1);
+    let mut cumulative = Vec::with_capacity(mesh.face_count());
+    let mut total = 0.0;
+    for f in 0..mesh.face_count() {
+        let [a, b, c] = mesh.corners(f);
+        total += norm(cross(sub(b, a), sub(c, a)));
+        cumulative.push(total);
+    }
+    let count = MAX_SAMPLES.min(mesh.face_count());
     let mut out = Samples { points: Vec::new(), normals: Vec::new() };
-    for f in (0..mesh.face_count()).step_by(stride) {
+    for i in 0..count {
+        let f = cumulative.partition_point(|&c| c < (i as f64 + 0.5) / count as f64 * total).min(mesh.face_count() - 1);
         let [a, b, c] = mesh.corners(f);
         let n = cross(sub(b, a), sub(c, a));
         let len = norm(n);

@@ -13,15 +13,20 @@ pub enum TransferRule {
     Eigen,
     /// Every target face copies the label of the nearest template face after alignment.
     Copy,
-    /// A functional map between the spectra refined by ZoomOut: labels carried point by point,
-    /// then made coherent on the target by the default method's walk and cut.
+    /// A functional map between the spectra: labels carried point by point, then made coherent
+    /// on the target by the default method from seeds where they are clear.
     Fmap,
+    /// Copied after alignment, then, as `Fmap`, seeds where clear and the default method: for
+    /// frames in many pieces, where a spectrum is one per piece.
+    Aligned,
+    /// `Fmap` when the template and the target are each mostly one piece, else `Aligned`.
+    Auto,
 }
 
 pub const EIGEN_CANDIDATES: usize = 150;
 
 impl TransferRule {
-    pub const ALL: [TransferRule; 4] = [TransferRule::Fmap, TransferRule::Copy, TransferRule::Nearest, TransferRule::Eigen];
+    pub const ALL: [TransferRule; 6] = [TransferRule::Auto, TransferRule::Fmap, TransferRule::Aligned, TransferRule::Copy, TransferRule::Nearest, TransferRule::Eigen];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -29,6 +34,8 @@ impl TransferRule {
             TransferRule::Eigen => "eigen",
             TransferRule::Copy => "copy",
             TransferRule::Fmap => "fmap",
+            TransferRule::Aligned => "aligned",
+            TransferRule::Auto => "auto",
         }
     }
 }
@@ -36,7 +43,7 @@ impl TransferRule {
 impl std::str::FromStr for TransferRule {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        TransferRule::ALL.into_iter().find(|r| r.name() == s).ok_or_else(|| format!("unknown transfer rule '{s}' (fmap, copy, nearest, eigen)"))
+        TransferRule::ALL.into_iter().find(|r| r.name() == s).ok_or_else(|| format!("unknown transfer rule '{s}' (auto, fmap, aligned, copy, nearest, eigen)"))
     }
 }
 

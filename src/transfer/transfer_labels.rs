@@ -25,6 +25,8 @@ pub struct Transferred {
     /// Seconds spent carrying the labels (correspondence or alignment), placing seeds and
     /// segmenting, and computing confidence.
     pub timings: TransferTimings,
+    /// The rule used (what `Auto` resolved to).
+    pub rule: TransferRule,
 }
 
 /// Seconds per stage of [`transfer_labels`].
@@ -48,6 +50,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     if templates.is_empty() {
         return Err(SegmentError::NoTemplates);
     }
+    let rule = rule.resolve(templates, target);
     let start = Instant::now();
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     let mut carried = Vec::new();
@@ -56,7 +59,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {
                 let alignment = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
-                if rule != TransferRule::Copy {
+                if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
                 aligned_distribution(t, classes, target, &alignment.0)
@@ -68,7 +71,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let (labels, seeds) = match rule {
         TransferRule::Nearest | TransferRule::Eigen => (target.segment_carried(&carried, classes)?, carried),
         TransferRule::Copy => (argmax(&p), Vec::new()),
-        TransferRule::Fmap => {
+        TransferRule::Fmap | TransferRule::Aligned | TransferRule::Auto => {
             let seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
             (target.segment(&seeds, classes, Method::Default)?, seeds)
         }
@@ -76,7 +79,34 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let segment = start.elapsed().as_secs_f64() - carry;
     let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &p, &labels);
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
-    Ok(Transferred { labels, confidence, seeds, timings })
+    Ok(Transferred { labels, confidence, seeds, timings, rule })
+}
+
+/// A frame is one piece for the spectrum when its largest connected piece holds this share of
+/// its area: the shared real frames' largest pieces hold 0.27–0.58 (docs/transfer.md, "Frames
+/// in many pieces"), every PSB and generated frame 1.
+const ONE_PIECE_SHARE: f64 = 0.9;
+
+impl TransferRule {
+    /// The rule `Auto` stands for on these meshes; any other rule is itself.
+    fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
+        let one_piece = |s: &Segmenter| largest_piece_share(s) >= ONE_PIECE_SHARE;
+        match self {
+            TransferRule::Auto if one_piece(target) && templates.iter().all(|t| one_piece(t.segmenter)) => TransferRule::Fmap,
+            TransferRule::Auto => TransferRule::Aligned,
+            rule => rule,
+        }
+    }
+}
+
+/// The share of the surface its largest connected piece holds.
+fn largest_piece_share(s: &Segmenter) -> f64 {
+    let mesh = &s.mesh;
+    let mut area = vec![0.0; mesh.topology.components.max(1)];
+    for (f, face) in mesh.welded.mesh.faces.iter().enumerate() {
+        area[mesh.topology.vertex_component[face[0] as usize] as usize] += s.areas[f];
+    }
+    area.iter().copied().fold(0.0, f64::max) / area.iter().sum::<f64>().max(f64::MIN_POSITIVE)
 }
 
 /// #Ft×K: each target face takes the label distribution of the template vertices its own
@@ -96,8 +126,9 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
 /// `align`: principal axes with a sign search, then ICP) has brought the target onto it.
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &Similarity) -> DMatrix<f64> {
-    let tree = PointIndex::new(&t.segmenter.mesh.welded.mesh.centroids());
+    let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let mut p = DMatrix::zeros(target.areas.len(), classes);
+    let tree = PointIndex::new(&centroids);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
         p[(f, t.labels[tree.nearest(sim.apply(c))] as usize)] = 1.0;
     }

@@ -39,12 +39,13 @@ impl TemplateLibrary {
 #[wasm_bindgen]
 impl SegmentSession {
     /// Labels this mesh from every template of `library`, their carried labels fused per face,
-    /// through functional maps between the spectra (the default rule). Returns `{labels,
+    /// by the default rule (functional maps between the spectra; for frames in many pieces, a
+    /// rigid alignment). Returns `{labels,
     /// confidence, seedFaces, seedLabels}`: #F labels and confidences in [0, 1], and the carried
     /// seeds a correction segments from with the user's own.
     pub fn transfer_from(&self, library: &TemplateLibrary) -> Result<JsValue, JsError> {
         let templates: Vec<Template> = library.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect();
-        let result = transfer_labels(&templates, library.classes, &self.segmenter, TransferRule::Fmap).map_err(js_error)?;
+        let result = transfer_labels(&templates, library.classes, &self.segmenter, TransferRule::Auto).map_err(js_error)?;
         let seeds = &result.seeds;
         let out = js_sys::Object::new();
         let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);

@@ -131,3 +131,26 @@ fn generated_frames_of_other_proportions_transfer() {
         assert!(accuracy >= 0.97, "{rule:?}: {accuracy}");
     }
 }
+
+/// A real frame of `real-frames/` prepared, with its hand-made truth per welded face.
+fn real_frame(name: &str, gltf: &[u8], bin: &[u8], truth: &[u8]) -> (Segmenter, Vec<u32>) {
+    let files = lunette::mesh::FileMap(vec![("scene.bin".into(), bin.to_vec())]);
+    let loaded = load_mesh(&format!("{name}.gltf"), gltf, &files, Default::default()).unwrap();
+    let s = Segmenter::with_spectrum(loaded, &Default::default(), &mut |_| true).unwrap();
+    let per_input: Vec<u32> = String::from_utf8_lossy(truth).split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
+    (s, truth)
+}
+
+#[test]
+fn frames_in_many_pieces_transfer_after_alignment_by_default() {
+    let (a, la) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let template = [Template { segmenter: &a, labels: &la }];
+    let auto = transfer_labels(&template, 5, &c, TransferRule::Auto).unwrap();
+    let fmap = transfer_labels(&template, 5, &c, TransferRule::Fmap).unwrap();
+    let (auto_acc, fmap_acc) = (area_accuracy(&auto.labels, &truth, &c.areas), area_accuracy(&fmap.labels, &truth, &c.areas));
+    eprintln!("sport-b307 → plastic sunglasses: auto ({:?}) {auto_acc:.4}, fmap {fmap_acc:.4}", auto.rule);
+    assert_eq!(auto.rule, TransferRule::Aligned, "many pieces: a spectrum per piece cannot carry the frame");
+    assert!(auto_acc >= 0.88 && auto_acc > fmap_acc + 0.1, "auto {auto_acc}, fmap {fmap_acc}");
+}
