@@ -2,6 +2,7 @@
 
 mod error;
 mod external;
+mod front_view;
 mod gltf;
 mod load;
 mod obj;
@@ -20,6 +21,7 @@ mod write_off;
 
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
+pub use front_view::front_view;
 pub use load::{load_mesh, LoadedMesh, MeshSummary};
 pub use parts::{part_of_faces, Part};
 pub use point_index::PointIndex;

@@ -109,7 +109,8 @@ impl Renderer {
         data[..16].copy_from_slice(camera.view_proj().as_slice());
         let eye = camera.eye();
         let to_eye = nalgebra::Vector3::new(eye.x - camera.target[0], eye.y - camera.target[1], eye.z - camera.target[2]);
-        data[16..19].copy_from_slice(&[to_eye.x, to_eye.y + 0.3 * to_eye.norm(), to_eye.z]);
+        let light = camera.to_model(nalgebra::Vector3::new(to_eye.x, to_eye.y + 0.3 * to_eye.norm(), to_eye.z));
+        data[16..19].copy_from_slice(&[light.x, light.y, light.z]);
         self.queue.write_buffer(&self.uniforms, 0, bytemuck_f32(&data));
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         {

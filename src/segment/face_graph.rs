@@ -24,9 +24,8 @@ pub struct FaceEdge {
 
 /// Lai et al.'s weighting: bending across a convex edge costs a fifth of a concave one.
 pub const LAI_CONVEX_FACTOR: f64 = 0.2;
-/// Lunette's: parts of a frame meet at concave creases, so almost only concavity separates.
-/// Measured on PSB glasses 41 and 42 (`lunette eval`): 0.2 → 0.977 / 0.876 area accuracy
-/// at 10 / 3 seeds per segment, 0.05 → 0.983 / 0.906, 0.02 → 0.984 / 0.909, 0 → 0.984 / 0.897.
+/// Lunette's: parts of a frame meet at concave creases, so almost only concavity separates, but
+/// not only (0 loses at 3 seeds; docs/segmentation.md, "The constants' own measurements").
 pub const CREASE_CONVEX_FACTOR: f64 = 0.02;
 
 /// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral

@@ -10,11 +10,9 @@ const FIXED: u32 = u32::MAX;
 /// to the surface (a / A, length / √A). `areas`: #F; `p`: #F×K label probabilities; `labels`:
 /// #F, the start, changed in place; `fixed` (face, label) faces keep their label.
 /// The length is plain, not weighted by the crease across it: the walk that gives p already
-/// stops at creases, and weighting again drew borders along any crease however long (`lunette
-/// eval`, border cost length·(w + ε)·λ: ε = 0, λ 0.3 → 0.9800 / 0.9566; ε 0.8 → 0.9874 /
-/// 0.9622; λ 0.05, ε 4 → 0.9891 / 0.9648; plain length, λε 0.25 → 0.9896 / 0.9656).
-/// Every face outside `fixed` may move: a band around the walk's borders (0.05·√A) cost a point
-/// at 3 seeds (0.9790 / 0.9427 against 0.9791 / 0.9523 unbanded, with the weighted length).
+/// stops at creases, and weighting again drew borders along any crease however long. Every face
+/// outside `fixed` may move: limiting the cut to a band around the walk's borders cost a point
+/// at 3 seeds (docs/segmentation.md, "The constants' own measurements").
 pub fn shorten_borders(graph: &FaceGraph, areas: &[f64], p: &DMatrix<f64>, fixed: &[(usize, u32)], lambda: f64, labels: &mut [u32]) {
     let total: f64 = areas.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let unary = |f: usize, l: u32| areas[f] / total * -p[(f, l as usize)].clamp(1e-6, 1.0).ln();

@@ -1,23 +1,20 @@
 use super::{crease_distance, CreaseSteps, FaceGraph};
 use crate::mesh::trimesh::{norm, sub};
 
-/// A crease costs as much as this share of √(surface area) of detour (`lunette eval`: 0.01 →
-/// 0.9785 / 0.9429, 0.003 → 0.9791 / 0.9523, 0.001 → 0.9788 / 0.9511, all with the rest of
-/// the default method).
+/// A crease costs as much as this share of √(surface area) of detour: enough to keep a core on
+/// its side of a crease, small enough not to outweigh distance (docs/segmentation.md, "The
+/// constants' own measurements").
 const CREASE_PENALTY: f64 = 0.003;
-/// A face joins a label's core when that label's seeds are this much nearer than any other's
-/// (`lunette eval`, 10 / 3 seeds, with the rest of the default: 0.2 → 0.9911 / 0.9671, 0.25 →
-/// 0.9912 / 0.9688, 0.3 → 0.9913 / 0.9702, 0.33 → 0.9914 / 0.9722, 0.35 → 0.9914 / 0.9725,
-/// 0.37 → 0.9911 / 0.9715, 0.4 → 0.9915 / 0.9695, 0.5 → 0.9919 / 0.9613; 0.2 was best while
-/// the cut weighted borders by their creases).
+/// A face joins a label's core when that label's seeds are this much nearer than any other's:
+/// the best at 3 seeds per part, within 0.0005 of the best at 10 (docs/segmentation.md, "The
+/// constants' own measurements").
 const NEARER: f64 = 0.33;
 /// Distances to a label's seeds are divided by √(their spread): a user spreads seeds over a
-/// large part and bunches them on a small one, so a far face is likelier the large part's
-/// (`lunette eval` with the rest of the default: 0 → 0.9796 / 0.9484, 0.3 → 0.9799 / 0.9560,
-/// 0.5 → 0.9800 / 0.9566, 0.75 → 0.9805 / 0.9550, 1 → 0.9811 / 0.9515).
+/// large part and bunches them on a small one, so a far face is likelier the large part's (the
+/// best at 3 seeds; docs/segmentation.md, "The constants' own measurements").
 const SPREAD_EXPONENT: f64 = 0.5;
-/// The least spread, as a share of √(surface area), so that one seed is not a point
-/// (0.005, 0.02, 0.05: within 0.0002 of each other, measured with the spread from the mean).
+/// The least spread, as a share of √(surface area), so that one seed is not a point (its value
+/// hardly matters: docs/segmentation.md, "The constants' own measurements").
 const LEAST_SPREAD: f64 = 0.02;
 
 /// The seeds (face, label) plus every face whose nearest label by crease distance (scaled by

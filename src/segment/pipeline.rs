@@ -11,20 +11,17 @@ use std::sync::OnceLock;
 
 /// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
-/// λ of the graph cut, the price of border length (`lunette eval`, plain length: 0.1 → 0.9884 /
-/// 0.9634, 0.15 → 0.9892 / 0.9645, 0.2 → 0.9893 / 0.9650, 0.25 → 0.9896 / 0.9656, 0.3 → 0.9898
-/// / 0.9616).
+/// λ of the graph cut, the price of border length: the best at 3 seeds per part
+/// (docs/segmentation.md, "The constants' own measurements").
 const BORDER_COST: f64 = 0.25;
 /// Half-width of the band around the first borders that is walked and cut again, as a share of
-/// √(surface area) (`lunette eval`, 10 / 3 seeds: none → 0.9896 / 0.9656; 0.01 → 0.9905 /
-/// 0.9663; 0.02 → 0.9910 / 0.9671; 0.03 → 0.9911 / 0.9671; 0.04 → 0.9910 / 0.9672; 0.07 →
-/// 0.9913 / 0.9658).
+/// √(surface area): wide enough to let a border move to its crease, narrow enough to keep what
+/// the first pass settled (docs/segmentation.md, "The constants' own measurements").
 const SECOND_BAND: f64 = 0.03;
 
 /// The report's MLP as trained on one mesh's seeds: inputs left in their [0, 1] and weights
-/// held small (`lunette eval`, report method: standardised, decay 1e-4 → 0.7974 / 0.5115;
-/// raw 1e-4 → 0.8644 / 0.5873; raw 0.005 → 0.9065 / 0.6776; raw 0.01 → 0.9013 / 0.7191;
-/// raw 0.03 → 0.7963 / 0.7203).
+/// held small, as few seeds cannot pin 12,500 weights (docs/segmentation.md, "The constants'
+/// own measurements").
 fn report_mlp() -> MlpOptions {
     MlpOptions { weight_decay: 0.01, standardise: false, ..MlpOptions::default() }
 }
@@ -118,10 +115,8 @@ impl Segmenter {
 
     /// Labels (#F welded faces) from seeds carried over from a template (`transfer_seeds`):
     /// the default method, but the seeds are not grown into cores first. A carried seed may have
-    /// landed across a border, and growing it spreads the mistake (PSB, each model's first human
-    /// segmentation carried onto the 9 others, 90 pairs, area accuracy against the best-matching
-    /// human segmentation: grown 3× nearer 0.8726, 5× 0.8841, 10× 0.8933, 20× 0.8977, not grown
-    /// 0.9019; docs/transfer.md).
+    /// landed across a border, and growing it spreads the mistake (docs/segmentation.md, "The
+    /// constants' own measurements").
     pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
     }

@@ -19,7 +19,7 @@ impl View {
     pub async fn create(canvas: web_sys::HtmlCanvasElement) -> Result<View, JsError> {
         let aspect = canvas.width().max(1) as f32 / canvas.height().max(1) as f32;
         let renderer = Renderer::new(canvas).await.map_err(|e| JsError::new(&e))?;
-        let camera = Camera { target: [0.0; 3], yaw: 0.0, pitch: 0.3, distance: 3.0, aspect };
+        let camera = Camera { target: [0.0; 3], yaw: 0.0, pitch: 0.3, distance: 3.0, aspect, orientation: nalgebra::Matrix3::identity(), pivot: [0.0; 3] };
         Ok(View { renderer: Rc::new(RefCell::new(renderer)), camera, home: camera, faces: 0 })
     }
 
@@ -44,7 +44,9 @@ impl View {
         self.faces = m.face_count();
         let b = crate::mesh::BoundingBox::of(&m.positions).unwrap_or(crate::mesh::BoundingBox { min: [0.0; 3], max: [1.0; 3] });
         let target = std::array::from_fn(|k| ((b.min[k] + b.max[k]) / 2.0) as f32);
-        self.home = Camera { target, yaw: 0.0, pitch: 0.25, distance: (b.diagonal() as f32 * 1.4).max(1e-6), aspect: self.camera.aspect };
+        let orientation = crate::mesh::front_view(m).cast::<f32>();
+        let distance = (b.diagonal() as f32 * 1.4).max(1e-6);
+        self.home = Camera { target, yaw: 0.0, pitch: 0.25, distance, aspect: self.camera.aspect, orientation, pivot: target };
         self.camera = self.home;
     }
 

@@ -319,11 +319,27 @@ test('a real frame in many pieces: parts listed by name, seeded, segmented like 
   assert.ok((await page.evaluate(() => window.lunette.seeds())).length > before + 100);
 });
 
-test('opening 41.glb shows its counts', async () => {
+test('opening 41.glb shows its counts, and the frame from the front', async () => {
   await browser.page.locator('#file').setInputFiles(path.join(shared, 'psb-glasses/gltf/41.glb'));
   await browser.page.getByRole('status').filter({ hasText: 'Opened 41.glb' }).waitFor();
   assert.equal(await number('faces'), 14028);
   assert.equal(await number('vertices'), 7016);
+  // PSB 41 is stored temples along −y, top up +z: seen from the front, its silhouette is a
+  // wide band (from above, open temples make it about square).
+  await browser.page.waitForTimeout(300);
+  const { width, height, pixels } = decodePng(await browser.page.locator('#view').screenshot());
+  const [bg] = [[pixels[0], pixels[1], pixels[2]]];
+  let [x0, x1, y0, y1] = [width, 0, height, 0];
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = 4 * (y * width + x);
+      if (Math.abs(pixels[i] - bg[0]) + Math.abs(pixels[i + 1] - bg[1]) + Math.abs(pixels[i + 2] - bg[2]) > 30) {
+        x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      }
+    }
+  }
+  const aspect = (x1 - x0) / Math.max(1, y1 - y0);
+  assert.ok(aspect > 2, `silhouette ${x1 - x0}×${y1 - y0} px`);
 });
 
 test('a .gltf opened with its two buffers loads', async () => {

@@ -207,3 +207,26 @@ fn gltf_parts_keep_their_names_and_faces() {
     let loaded = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
     assert_eq!((loaded.parts.len(), loaded.summary().parts), (6, 6));
 }
+
+#[test]
+fn a_frame_turned_any_way_is_shown_from_the_front() {
+  for temples in [true, false] {
+    let frame = lunette::generate::generate_frame(&lunette::generate::FrameParams { resolution: 60, temples, ..Default::default() }).mesh;
+    let front = lunette::mesh::front_view(&frame);
+    assert!((front - nalgebra::Matrix3::identity()).abs().max() < 0.1, "the generator's frame faces +z, up +y: {front}");
+    // The file's up is kept when the frame's height lies near it (so these turns keep it far
+    // from ±y, or near +y); a front alone has no temples to tell up from down otherwise.
+    let turns: &[(f64, f64, f64)] = if temples { &[(0.0, 2.1, 0.0), (0.1, -0.7, 0.05), (1.3, 0.4, -2.2)] } else { &[(0.0, 2.1, 0.0), (0.1, -0.7, 0.05)] };
+    for &angles in turns {
+        let q = nalgebra::Rotation3::from_euler_angles(angles.0, angles.1, angles.2);
+        let mut turned = frame.clone();
+        for p in &mut turned.positions {
+            let v = q * nalgebra::Vector3::from(*p);
+            *p = [v.x + 5.0, v.y, v.z - 2.0];
+        }
+        // Turning the model back by q, then by its front view, is the front view.
+        let seen = lunette::mesh::front_view(&turned) * q.matrix();
+        assert!((seen - front).abs().max() < 0.1, "temples {temples}, {angles:?}: {seen}");
+    }
+  }
+}
