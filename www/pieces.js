@@ -1,5 +1,6 @@
 // A frame's pieces (connected parts of the welded mesh) and the file's named parts: the faces
 // of each, which of them no seed touches, and the panel's list of named parts.
+import { listItem } from './list.js';
 
 /** Faces grouped by id: `ids` (#F) → Map(id → [faces]). */
 export function facesById(ids) {
@@ -17,18 +18,7 @@ export function unseededPieces(pieces, seeded) {
 
 /** Renders the named parts into `ul` with a button each that calls `onSeed(part index)`. */
 export function renderParts(ul, parts, onSeed) {
-  ul.replaceChildren(...parts.map((part, i) => {
-    const li = document.createElement('li');
-    const name = document.createElement('span');
-    name.className = 'name';
-    name.textContent = part.name;
-    const faces = document.createElement('span');
-    faces.className = 'faces';
-    faces.textContent = `${part.faces.toLocaleString('en-US')} faces`;
-    const seed = document.createElement('button');
-    seed.type = 'button'; seed.textContent = 'Seed'; seed.setAttribute('aria-label', `Seed part ${part.name} with the current label`);
-    seed.addEventListener('click', () => onSeed(i));
-    li.append(name, faces, seed);
-    return li;
-  }));
+  ul.replaceChildren(...parts.map((part, i) => listItem(part.name, part.faces, [
+    { text: 'Seed', label: `Seed part ${part.name} with the current label`, onClick: () => onSeed(i) },
+  ])));
 }

@@ -3,6 +3,7 @@
 // frame never recomputes a template. The list (names only) is kept apart from the entries,
 // whose spectra are large.
 import * as store from './store.js';
+import { listItem } from './list.js';
 
 const LIST = 'templates';
 const entryKey = (id) => `template:${id}`;
@@ -49,21 +50,8 @@ export async function loadAll() {
 
 /** Renders the library into `ul`: each template's name, faces, Rename and remove buttons. */
 export function render(ul, entries, { onRename, onRemove }) {
-  ul.replaceChildren(...entries.map((e) => {
-    const li = document.createElement('li');
-    const name = document.createElement('span');
-    name.className = 'name';
-    name.textContent = e.name;
-    const faces = document.createElement('span');
-    faces.className = 'faces';
-    faces.textContent = `${e.faces.toLocaleString('en-US')} faces`;
-    const rename = document.createElement('button');
-    rename.type = 'button'; rename.textContent = 'Rename'; rename.setAttribute('aria-label', `Rename template ${e.name}`);
-    rename.addEventListener('click', () => onRename(e));
-    const remove = document.createElement('button');
-    remove.type = 'button'; remove.textContent = '×'; remove.setAttribute('aria-label', `Remove template ${e.name}`);
-    remove.addEventListener('click', () => onRemove(e));
-    li.append(name, faces, rename, remove);
-    return li;
-  }));
+  ul.replaceChildren(...entries.map((e) => listItem(e.name, e.faces, [
+    { text: 'Rename', label: `Rename template ${e.name}`, onClick: () => onRename(e) },
+    { text: '×', label: `Remove template ${e.name}`, onClick: () => onRemove(e) },
+  ])));
 }
