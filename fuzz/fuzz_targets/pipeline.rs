@@ -9,7 +9,7 @@ use lunette::spectral::EigsOptions;
 fuzz_target!(|data: &[u8]| {
     let Ok(mesh) = load_mesh("m.off", data, &NoFiles, ReadOptions { max_faces: 300 }) else { return };
     let faces = mesh.welded.mesh.face_count();
-    let Ok(s) = Segmenter::new(mesh, &EigsOptions { k: 8, ..Default::default() }, &mut |_| true) else { return };
+    let Ok(s) = Segmenter::with_spectrum(mesh, &EigsOptions { k: 8, ..Default::default() }, &mut |_| true) else { return };
     let seeds = [(0, 0), (faces - 1, 1)];
     let results = Method::ALL.iter().map(|&method| s.segment(&seeds, 2, method)).chain([s.segment_carried(&seeds, 2)]);
     for labels in results.flatten() {
