@@ -20,17 +20,17 @@ function progress(stage, fraction) {
 }
 
 /** A prepared mesh with its spectrum: the one given, or computed now. */
-function withSpectrum(session, spectrum, stage) {
-  if (spectrum && !session.has_spectrum()) session.set_spectrum(spectrum.values, spectrum.vectors);
-  if (!session.has_spectrum()) session.compute_spectrum((_, fraction) => progress(stage, fraction));
-  return session;
+function withSpectrum(mesh, spectrum, stage) {
+  if (spectrum && !mesh.has_spectrum()) mesh.set_spectrum(spectrum.values, spectrum.vectors);
+  if (!mesh.has_spectrum()) mesh.compute_spectrum((_, fraction) => progress(stage, fraction));
+  return mesh;
 }
 
 function spectrumOf(source) {
-  const session = withSpectrum(prepare(source), null, 'spectrum');
-  const values = Float64Array.from(session.spectrum_values());
-  const vectors = Float64Array.from(session.spectrum_vectors());
-  session.free();
+  const mesh = withSpectrum(prepare(source), null, 'spectrum');
+  const values = Float64Array.from(mesh.spectrum_values());
+  const vectors = Float64Array.from(mesh.spectrum_vectors());
+  mesh.free();
   postMessage({ type: 'spectrum', values, vectors }, [values.buffer, vectors.buffer]);
 }
 

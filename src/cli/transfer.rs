@@ -156,9 +156,13 @@ struct Labelled {
 /// Labels the loaded target `mesh` from `templates`.
 fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule) -> Result<Labelled, String> {
     let start = Instant::now();
-    let target = Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| e.to_string())?;
-    let prepared = start.elapsed().as_secs_f64();
+    let target = Segmenter::new(mesh, &EigsOptions::default());
     let list: Vec<Template> = templates.prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
+    // A frame in many pieces is aligned, not mapped: its spectrum would go unused.
+    if rule.resolve(&list, &target).needs_spectrum() {
+        target.spectrum().map_err(|e| e.to_string())?;
+    }
+    let prepared = start.elapsed().as_secs_f64();
     let result = transfer_labels(&list, templates.classes, &target, rule).map_err(|e| e.to_string())?;
     Ok(Labelled { target, result, templates: list.len(), seconds: (prepared, start.elapsed().as_secs_f64()), template_seconds: templates.seconds })
 }

@@ -89,13 +89,20 @@ const ONE_PIECE_SHARE: f64 = 0.9;
 
 impl TransferRule {
     /// The rule `Auto` stands for on these meshes; any other rule is itself.
-    fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
+    pub fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
         let one_piece = |s: &Segmenter| largest_piece_share(s) >= ONE_PIECE_SHARE;
         match self {
             TransferRule::Auto if one_piece(target) && templates.iter().all(|t| one_piece(t.segmenter)) => TransferRule::Fmap,
             TransferRule::Auto => TransferRule::Aligned,
             rule => rule,
         }
+    }
+}
+
+impl TransferRule {
+    /// Whether the rule reads the spectra (the others align rigidly).
+    pub fn needs_spectrum(self) -> bool {
+        matches!(self, TransferRule::Fmap | TransferRule::Eigen | TransferRule::Auto)
     }
 }
 

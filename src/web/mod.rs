@@ -3,13 +3,13 @@
 
 mod cli;
 mod mesh;
-mod session;
+mod segment_session;
 mod templates;
 mod view;
 
 pub use cli::run_cli;
 pub use mesh::{open_mesh, sample_frame, MeshHandle};
-pub use session::SegmentSession;
+pub use segment_session::SegmentSession;
 pub use templates::TemplateLibrary;
 pub use view::View;
 

@@ -1,4 +1,4 @@
-use super::session::{js_error, SegmentSession};
+use super::segment_session::{js_error, SegmentSession};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use wasm_bindgen::prelude::*;
 
