@@ -146,7 +146,8 @@ pub enum Command {
         #[arg(long)]
         verbose: bool,
         /// Then N clicks of a simulated user, each in the largest wrong region, segmenting
-        /// again from the clicks and the carried seeds (as the page's Segment after a transfer).
+        /// again from the clicks and the carried seeds (as the page's Segment after a transfer;
+        /// not for `copy`, which carries none). The confidence column stays the transfer's.
         #[arg(long, default_value_t = 0)]
         corrections: usize,
     },

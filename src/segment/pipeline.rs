@@ -121,9 +121,9 @@ impl Segmenter {
         self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
     }
 
-    /// Labels (#F welded faces) for a transferred result the user corrected: the default method
-    /// from the user's seeds and the `carried` ones, less the carried seeds a user seed of
-    /// another label overrules (`user_seeds_first`, within `USER_SEED_RADIUS` × √area).
+    /// Labels (#F welded faces) for a transferred result the user corrected: `method` from the
+    /// user's seeds and the `carried` ones, less the carried seeds a user seed of another label
+    /// overrules (`user_seeds_first`, within `USER_SEED_RADIUS` × √area).
     pub fn segment_corrected(&self, user: &[(usize, u32)], carried: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
         let radius = USER_SEED_RADIUS * self.areas.iter().sum::<f64>().sqrt();
         let seeds = user_seeds_first(user, carried, &self.graph.centroids, radius);
