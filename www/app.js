@@ -214,7 +214,8 @@ function startWorker() {
     startWorker();
   };
   if (state.source) state.worker.postMessage(state.source);
-  if (state.spectrum?.result) state.worker.postMessage({ type: 'set-spectrum', ...state.spectrum.result });
+  const job = state.spectrum;
+  if (job?.result && job.source === state.source) state.worker.postMessage({ type: 'set-spectrum', ...job.result });
 }
 
 /** Starts the open mesh's spectrum in its own worker; the segmentation worker gets it when
@@ -257,8 +258,9 @@ async function show(mesh, source) {
   }
   renderResult();
   paint();
-  startWorker();
+  // The previous mesh's spectrum job goes first, so the new worker is never handed its result.
   startSpectrum(source);
+  startWorker();
 }
 
 /** Keeps the file's pieces and named parts; lists the parts when there are several. */
@@ -505,6 +507,8 @@ window.lunette = {
     return { x: rect.left + u * rect.width, y: rect.top + v * rect.height };
   },
   seeds: () => [...state.seeds.entries()],
+  /** Settles once every brush stroke so far is painted. */
+  brushSettled: () => state.painting,
   result: () => state.result && [...state.result],
   /** The labels per input face, as "Export labels" writes them. */
   seg: () => state.result && state.mesh.labels_to_seg(state.result).trim().split('\n').map(Number),

@@ -46,14 +46,17 @@ export function wireCanvas(pageState, pageHooks) {
   const canvas = $('#view');
   const ring = $('#brush-ring');
   let drag = null;
-  let painting = Promise.resolve();
+  // Picks run at once but are applied in order: a stroke begins only after the previous one's
+  // faces are painted, so its undo checkpoint holds all of them.
+  state.painting = Promise.resolve();
   const apply = (face, erase, label) => {
     for (const f of facesInBrush(face)) { if (erase) state.seeds.delete(f); else state.seeds.set(f, label); }
     paint();
   };
   const paintAt = (e, erase, label) => {
-    painting = painting.then(async () => { const face = await pickAt(e); if (face >= 0) apply(face, erase, label); });
-    return painting;
+    const pick = pickAt(e);
+    state.painting = state.painting.then(async () => { const face = await pick; if (face >= 0) apply(face, erase, label); });
+    return state.painting;
   };
   // Two fingers pinch to zoom and move together to pan; one finger paints or orbits like a mouse.
   const touches = new Map();
@@ -88,7 +91,10 @@ export function wireCanvas(pageState, pageHooks) {
     if (drag.mode !== 'pending') return;
     // Painting starts on the frame, orbiting off it: decided once, so neither turns into the other.
     const d = drag;
-    const face = await pickAt(e);
+    const pick = pickAt(e);
+    const picked = state.painting.then(() => pick);
+    state.painting = picked.then(() => {});
+    const face = await picked;
     if (drag !== d) { if (face >= 0) { checkpoint(); apply(face, d.erase, d.label); persist(); } return; }
     d.mode = face >= 0 ? 'paint' : 'orbit';
     if (d.mode === 'paint') { checkpoint(); apply(face, d.erase, d.label); }
@@ -109,7 +115,7 @@ export function wireCanvas(pageState, pageHooks) {
   });
   canvas.addEventListener('pointerup', async () => {
     const d = drag; drag = null;
-    if (d?.mode === 'paint') { await painting; persist(); }
+    if (d?.mode === 'paint') { await state.painting; persist(); }
   });
   canvas.addEventListener('pointerleave', () => { ring.hidden = true; });
   canvas.addEventListener('wheel', (e) => { e.preventDefault(); state.view.zoom(Math.exp(e.deltaY * 0.001)); draw(); }, { passive: false });

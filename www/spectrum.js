@@ -6,6 +6,8 @@ export class SpectrumJob {
    *  `onProgress(fraction)` while it runs. */
   constructor(source, onProgress) {
     this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    /** The mesh it is the spectrum of: a spectrum is only ever given to that mesh's worker. */
+    this.source = source;
     /** {values, vectors} once computed, else null. */
     this.result = null;
     /** Settles with {values, vectors}, or with an Error naming what went wrong. */

@@ -127,6 +127,7 @@ test('clicking faces of each part, then Segment, labels the sample like its trut
 test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoes', async () => {
   const { page } = browser;
   const count = () => page.evaluate(() => window.lunette.seeds().length);
+  await page.evaluate(() => window.lunette.brushSettled());
   const before = await count();
   for (let i = 0; i < 5; i++) await page.keyboard.press(']');
   const target = core.sample_frame(120).truth().findIndex((l) => l === 1);
@@ -136,7 +137,8 @@ test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoe
     await page.mouse.down({ button });
     await page.mouse.move(start.x + 6, start.y + 2, { steps: 4 });
     await page.mouse.up({ button });
-    await page.waitForTimeout(300);
+    await page.waitForTimeout(100);
+    await page.evaluate(() => window.lunette.brushSettled());
   };
   await stroke('left');
   const painted = await count();

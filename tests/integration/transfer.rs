@@ -40,10 +40,15 @@ fn pose(mesh: &TriMesh, a: [f64; 3], scale: f64, finer: bool) -> (TriMesh, Vec<u
     (TriMesh { positions, faces }, order.iter().map(|&f| parent[f]).collect())
 }
 
-fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, truth: &[u32], rule: TransferRule) -> f64 {
+/// Area accuracy on `target` of each rule's transfer from `template`, both prepared once.
+fn transferred_accuracy(template: &TriMesh, labels: &[u32], target: &TriMesh, truth: &[u32], rules: &[TransferRule]) -> Vec<f64> {
     let (source, destination) = (prepare(template), prepare(target));
+    rules.iter().map(|&rule| rule_accuracy(&source, labels, &destination, truth, rule)).collect()
+}
+
+fn rule_accuracy(source: &Segmenter, labels: &[u32], destination: &Segmenter, truth: &[u32], rule: TransferRule) -> f64 {
     let classes = *labels.iter().max().unwrap() as usize + 1;
-    let got = transfer_labels(&[Template { segmenter: &source, labels }], classes, &destination, rule).unwrap();
+    let got = transfer_labels(&[Template { segmenter: source, labels }], classes, destination, rule).unwrap();
     let accuracy = area_accuracy(&got.labels, truth, &destination.areas);
     eprintln!("{rule:?}: {} seeds, accuracy {accuracy:.4}", got.seeds.len());
     accuracy
@@ -114,8 +119,9 @@ fn psb_segmentation_transfers_onto_a_posed_remeshed_copy() {
     let labels: Vec<u32> = String::from_utf8_lossy(shared!("psb-glasses/seg/41/41_0.seg")).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let (target, parent) = pose(&template, [0.7, -1.9, 2.4], 3.7, true);
     let truth: Vec<u32> = parent.iter().map(|&p| labels[p]).collect();
-    for (rule, floor) in [(TransferRule::Fmap, 0.99), (TransferRule::Nearest, 0.97), (TransferRule::Eigen, 0.97)] {
-        let accuracy = transferred_accuracy(&template, &labels, &target, &truth, rule);
+    let (rules, floors) = ([TransferRule::Fmap, TransferRule::Nearest, TransferRule::Eigen], [0.99, 0.97, 0.97]);
+    let accuracies = transferred_accuracy(&template, &labels, &target, &truth, &rules);
+    for ((rule, floor), accuracy) in rules.iter().zip(floors).zip(accuracies) {
         assert!(accuracy >= floor, "{rule:?}: {accuracy}");
     }
 }
@@ -126,8 +132,9 @@ fn generated_frames_of_other_proportions_transfer() {
     let other = generate_frame(&FrameParams { resolution: 100, lens_width: 0.25, lens_height: 0.13, bridge_width: 0.09, ..Default::default() });
     let (target, parent) = pose(&other.mesh, [-2.2, 0.4, 1.1], 0.4, false);
     let truth: Vec<u32> = parent.iter().map(|&p| other.labels[p]).collect();
-    for rule in [TransferRule::Fmap, TransferRule::Nearest] {
-        let accuracy = transferred_accuracy(&template.mesh, &template.labels, &target, &truth, rule);
+    let rules = [TransferRule::Fmap, TransferRule::Nearest];
+    let accuracies = transferred_accuracy(&template.mesh, &template.labels, &target, &truth, &rules);
+    for (rule, accuracy) in rules.iter().zip(accuracies) {
         assert!(accuracy >= 0.97, "{rule:?}: {accuracy}");
     }
 }
