@@ -4,8 +4,9 @@
 // {type: 'spectrum', source} (the spectrum worker: prepare `source`, compute its spectrum, post
 // it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
 // carriedFaces, carriedLabels, classes, method, id} | {type: 'transfer', templates, classes} |
-// {type: 'exhaust-memory'} (the out-of-memory test).
-// Messages out: progress, ready, spectrum, labels, transferred, error.
+// {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
+// classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker).
+// Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, error.
 import init, { SegmentSession, TemplateLibrary, exhaust_memory } from './pkg/lunette.js';
 
 let prepared = null;
@@ -52,6 +53,38 @@ function transfer({ templates, classes }) {
   }
 }
 
+/** The catalogue's templates, prepared once for every frame it labels. */
+let catalogueLibrary = null;
+
+function catalogueTemplates({ templates, classes }) {
+  catalogueLibrary?.free();
+  catalogueLibrary = new TemplateLibrary(classes);
+  templates.forEach((t, i) => {
+    const stage = `template ${i + 1} of ${templates.length} (${t.name})`;
+    progress(stage, 0);
+    catalogueLibrary.add(withSpectrum(prepare(t.source), t.spectrum, stage), Uint32Array.from(t.result));
+  });
+}
+
+/** Labels one frame of a catalogue from its templates; the previous frame is freed first. */
+function labelFrame({ index, source }) {
+  prepared?.free();
+  prepared = null;
+  progress('reading', 0);
+  prepared = prepare(source);
+  progress('labelling', 0.5);
+  const out = prepared.transfer_from(catalogueLibrary);
+  const s = prepared.summary();
+  const areas = prepared.areas();
+  let low = 0, total = 0;
+  areas.forEach((a, f) => { total += a; if (out.confidence[f] < 0.5) low += a; });
+  postMessage({
+    type: 'frame-labelled', index, key: `${s.file}|${s.faces}|${s.vertices}`, labels: out.labels,
+    uncertainFaces: out.confidence.map((c) => (c < 0.5 ? 1 : 0)), seedFaces: out.seedFaces, seedLabels: out.seedLabels,
+    uncertain: total > 0 ? Math.round((100 * low) / total) : 0,
+  });
+}
+
 function segment(data) {
   if (!prepared) throw new Error('the mesh is still being prepared');
   progress('labelling', 0.5);
@@ -74,6 +107,8 @@ self.onmessage = async ({ data }) => {
     } else if (data.type === 'transfer') transfer(data);
     else if (data.type === 'segment') segment(data);
     else if (data.type === 'exhaust-memory') exhaust_memory();
+    else if (data.type === 'catalogue-templates') catalogueTemplates(data);
+    else if (data.type === 'label-frame') labelFrame(data);
   } catch (error) {
     // A trap leaves the wasm instance unusable: say so and let the page start a fresh worker.
     const fatal = error instanceof WebAssembly.RuntimeError;

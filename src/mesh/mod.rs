@@ -18,6 +18,7 @@ pub(crate) mod trimesh;
 mod weld;
 mod write_glb;
 mod write_off;
+mod write_zip;
 
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
@@ -31,3 +32,4 @@ pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};
 pub use write_glb::{write_glb, ExportLabel};
 pub use write_off::write_off;
+pub use write_zip::{write_zip, ZipError};

@@ -1,12 +1,14 @@
 //! The only place with `#[wasm_bindgen]`: a thin layer that turns core results into JS values
 //! and core errors into JS `Error` messages.
 
+mod archive;
 mod cli;
 mod mesh;
 mod segment_session;
 mod templates;
 mod view;
 
+pub use archive::zip_files;
 pub use cli::run_cli;
 pub use mesh::{open_mesh, sample_frame, MeshHandle};
 pub use segment_session::SegmentSession;

@@ -79,6 +79,11 @@ impl SegmentSession {
         self.segmenter.segment_corrected(&user, &carried, classes, method).map_err(js_error)
     }
 
+    /// The mesh's counts, as `MeshHandle::summary` gives them.
+    pub fn summary(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.segmenter.mesh.summary()).map_err(js_error)
+    }
+
     /// Surface area of each welded face (#F), for the share of each label.
     pub fn areas(&self) -> Vec<f64> {
         self.segmenter.areas.clone()

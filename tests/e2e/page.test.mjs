@@ -389,6 +389,69 @@ test('a worker that runs out of memory is reported and replaced; seeds survive, 
   for (const [f, l] of before) assert.equal(result[f], l, `seed face ${f} keeps label ${l}`);
 });
 
+/** The files of a zip archive: {name: bytes}, read from its central directory. */
+function unzip(buffer) {
+  const zlib = require('node:zlib');
+  let end = buffer.length - 22;
+  while (end >= 0 && buffer.readUInt32LE(end) !== 0x06054b50) end -= 1;
+  assert.ok(end >= 0, 'a zip archive');
+  const files = {};
+  let at = buffer.readUInt32LE(end + 16);
+  for (let i = 0; i < buffer.readUInt16LE(end + 10); i++) {
+    assert.equal(buffer.readUInt32LE(at), 0x02014b50);
+    const [method, size] = [buffer.readUInt16LE(at + 10), buffer.readUInt32LE(at + 20)];
+    const [nameLength, extra, comment] = [buffer.readUInt16LE(at + 28), buffer.readUInt16LE(at + 30), buffer.readUInt16LE(at + 32)];
+    const name = buffer.toString('utf8', at + 46, at + 46 + nameLength);
+    const local = buffer.readUInt32LE(at + 42);
+    const start = local + 30 + buffer.readUInt16LE(local + 26) + buffer.readUInt16LE(local + 28);
+    const data = buffer.subarray(start, start + size);
+    files[name] = method === 8 ? zlib.inflateRawSync(data) : data;
+    at += 46 + nameLength + extra + comment;
+  }
+  return files;
+}
+
+test('three frames opened at once are labelled from a one-frame library and exported as one zip', async () => {
+  const { page } = browser;
+  page.removeAllListeners('dialog');
+  page.on('dialog', (d) => d.accept());
+  // The library keeps 41 alone: its other template goes.
+  await page.getByRole('button', { name: 'Remove template round frame' }).click();
+  await page.getByRole('status').filter({ hasText: 'Removed the template' }).waitFor();
+  const gltf = path.join(shared, 'psb-glasses/gltf');
+  await page.locator('#file').setInputFiles(['42-split.glb', '43.gltf', 'gltf_buffer_0.bin', 'gltf_buffer_1.bin', '46.glb'].map((f) => path.join(gltf, f)));
+  const frames = page.getByRole('list', { name: 'Frames' }).getByRole('listitem');
+  await page.getByRole('status').filter({ hasText: 'Opened 3 frames' }).waitFor({ timeout: 30000 });
+  assert.deepEqual(await frames.locator('.name').allTextContents(), ['42-split.glb', '43.gltf', '46.glb']);
+  await page.getByRole('button', { name: 'Label all from templates' }).click();
+  await page.getByRole('status').filter({ hasText: 'Labelled 3 of 3 frames' }).waitFor({ timeout: 180000 });
+  assert.deepEqual((await frames.locator('.status').allTextContents()).map((t) => t.replace(/\d+ %/, 'N %')), Array(3).fill('labelled, N % uncertain'));
+  // The shown frame has its labels; Page Down shows the next one with its own.
+  assert.ok((await page.evaluate(() => window.lunette.seg()))?.length > 0, 'the first frame is shown labelled');
+  await page.keyboard.press('PageDown');
+  await frames.nth(1).and(page.locator('[aria-current="true"]')).waitFor();
+  await page.locator('[data-stat="file"]').filter({ hasText: '43.gltf' }).waitFor();
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Export all' }).click();
+  const zip = unzip(fs.readFileSync(await (await download).path()));
+  assert.deepEqual(Object.keys(zip).sort(), ['42-split-labelled.glb', '42-split.seg', '43-labelled.glb', '43.seg', '46-labelled.glb', '46.seg', 'labels.json']);
+  assert.deepEqual(JSON.parse(zip['labels.json']).frames['46'], ['front', 'temple']);
+  for (const [stem, id] of [['42-split', 42], ['43', 43], ['46', 46]]) {
+    assert.equal(zip[`${stem}-labelled.glb`].toString('ascii', 0, 4), 'glTF');
+    const accuracy = agreement(zip[`${stem}.seg`].toString().trim().split('\n').map(Number), psbTruth(id));
+    console.log(`${stem} from 41 alone: ${accuracy.toFixed(4)}`);
+    assert.ok(accuracy >= 0.9, `${stem}: front/temple ${accuracy.toFixed(4)}`);
+  }
+  // After a reload: the list, its statuses and the frame that was shown, with its labels.
+  const seg43 = await page.evaluate(() => window.lunette.seg());
+  await page.reload();
+  await page.locator('[data-stat="file"]').filter({ hasText: '43.gltf' }).waitFor({ timeout: 30000 });
+  assert.equal(await frames.count(), 3);
+  assert.equal(await frames.nth(1).getAttribute('aria-current'), 'true');
+  assert.deepEqual(await page.evaluate(() => window.lunette.seg()), seg43);
+  page.removeAllListeners('dialog');
+});
+
 test('no request left the page origin and nothing threw', async () => {
   const foreign = browser.requests.filter((u) => !u.startsWith(browser.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);

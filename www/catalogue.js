@@ -1,0 +1,105 @@
+// A catalogue: many frames opened at once, labelled one after another from the template library
+// by a worker of its own (it holds one frame and the templates at a time, never every frame's
+// spectrum), reviewed one by one and exported as one zip. The list and each frame's files are
+// kept in IndexedDB; each frame's labels live under its fingerprint, as a single frame's do.
+import * as store from './store.js';
+
+const KEY = 'catalogue';
+const MESH = /\.(gltf|glb|off|obj|stl|ply)$/i;
+/** Files a mesh may refer to (glTF buffers and images, OBJ materials): they go with every frame. */
+const COMPANION = /\.(bin|png|jpe?g|webp|ktx2|mtl)$/i;
+
+/** Groups dropped files into frames: one per mesh file, each with the companion files. */
+export function framesOf(names, contents) {
+  const companions = names.map((n, i) => [n, i]).filter(([n]) => COMPANION.test(n) && !MESH.test(n));
+  return names.map((n, i) => [n, i]).filter(([n]) => MESH.test(n)).map(([name, i]) => ({
+    name,
+    names: [name, ...companions.map(([n]) => n)],
+    contents: [contents[i], ...companions.map(([, j]) => contents[j])],
+    status: 'new',
+  }));
+}
+
+/** Zip names per frame: the file's stem, made unique ("scene", "scene-2") as folders are flattened. */
+export function stems(frames) {
+  const seen = new Map();
+  return frames.map((f) => {
+    const stem = f.name.replace(/\.[^.]*$/, '') || 'mesh';
+    const n = (seen.get(stem) ?? 0) + 1;
+    seen.set(stem, n);
+    return n === 1 ? stem : `${stem}-${n}`;
+  });
+}
+
+/** What the list says of a frame. */
+export function statusText(frame) {
+  if (frame.status === 'labelled') return `labelled, ${frame.uncertain ?? 0} % uncertain`;
+  if (frame.status === 'failed') return `failed: ${frame.message}`;
+  return frame.status;
+}
+
+export const save = (catalogue) => store.save(KEY, catalogue);
+export const load = () => store.load(KEY);
+export const clear = () => store.remove(KEY);
+
+/** Renders `frames` into `ul`; `current` is marked, a click calls `onSelect(index)`. */
+export function render(ul, frames, current, onSelect) {
+  ul.replaceChildren(...frames.map((frame, i) => {
+    const li = document.createElement('li');
+    li.setAttribute('aria-current', String(i === current));
+    li.dataset.status = frame.status;
+    const name = document.createElement('button');
+    name.type = 'button';
+    name.className = 'name';
+    name.textContent = frame.name;
+    name.addEventListener('click', () => onSelect(i));
+    const status = document.createElement('span');
+    status.className = 'status';
+    status.textContent = statusText(frame);
+    li.append(name, status);
+    return li;
+  }));
+}
+
+/**
+ * Labels `frames[i]` for each index of `order` from `templates`, in a worker of its own.
+ * `hooks`: progress(frame index, stage, fraction), labelled(frame index, result), failed(frame
+ * index, message), done(). A worker that dies is replaced and the frame tried once more; a frame
+ * that kills it twice (too large for this browser) fails and the others go on.
+ * Returns {cancel()}.
+ */
+export function labelAll(frames, order, templates, hooks) {
+  let worker = null;
+  let position = 0;
+  let retried = false;
+  let cancelled = false;
+  const classes = templates[0].labels.length;
+  const next = () => {
+    if (cancelled) return;
+    if (position >= order.length) { worker?.terminate(); hooks.done(); return; }
+    const i = order[position];
+    worker.postMessage({ type: 'label-frame', index: i, source: { type: 'open', names: frames[i].names, contents: frames[i].contents } });
+  };
+  const advance = () => { position += 1; retried = false; next(); };
+  const died = (message) => {
+    worker?.terminate();
+    if (cancelled) return;
+    if (retried) { hooks.failed(order[position], `too large for this browser (${message})`); position += 1; retried = false; } else retried = true;
+    if (position >= order.length) { hooks.done(); return; }
+    start();
+  };
+  function start() {
+    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    worker.onmessage = ({ data }) => {
+      if (data.type === 'progress') hooks.progress(order[position], data.stage, data.fraction);
+      else if (data.type === 'frame-labelled') Promise.resolve(hooks.labelled(data.index, data)).finally(advance);
+      else if (data.type === 'error' && data.fatal) died(data.message);
+      else if (data.type === 'error') { hooks.failed(order[position], data.message); advance(); }
+    };
+    worker.onerror = (e) => { e.preventDefault?.(); died(e.message ?? 'the worker stopped'); };
+    worker.postMessage({ type: 'catalogue-templates', templates, classes });
+    next();
+  }
+  if (order.length === 0) hooks.done(); else start();
+  return { cancel() { cancelled = true; worker?.terminate(); } };
+}
