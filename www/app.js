@@ -78,7 +78,25 @@ function paint() {
   for (const [face, label] of state.carried) rgb.set(labelColour(label).map((v) => Math.round(v * 0.8)), face * 3);
   for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
+  setMarkers();
   draw();
+}
+
+/** At most this many seed markers are drawn (evenly strided): a whole part seeded stays legible. */
+const MAX_MARKERS = 3000;
+
+/** Every seed as a disc of its label's colour, visible at any zoom: the user's ringed dark, carried ones white. */
+function setMarkers() {
+  const seeds = [...[...state.carried].map(([f, l]) => [f, l, 160]), ...[...state.seeds].map(([f, l]) => [f, l, 255])];
+  const step = Math.max(1, Math.ceil(seeds.length / MAX_MARKERS));
+  const shown = seeds.filter((_, i) => i % step === 0);
+  const positions = new Float32Array(shown.length * 3);
+  const colors = new Uint8Array(shown.length * 4);
+  shown.forEach(([f, l, alpha], i) => {
+    positions.set(state.centroids.subarray(3 * f, 3 * f + 3), 3 * i);
+    colors.set([...labelColour(l), alpha], 4 * i);
+  });
+  state.view.set_markers(positions, colors);
 }
 
 let frameRequested = false;

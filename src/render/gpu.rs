@@ -3,6 +3,8 @@ use wgpu::util::DeviceExt;
 
 const DEPTH: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 const PICK: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// The uniforms: view-projection (16), light (4), viewport width, height, marker radius (4).
+const UNIFORM_FLOATS: usize = 24;
 
 /// Everything on the GPU: device, surface, the two pipelines, the mesh buffers.
 pub struct Renderer {
@@ -12,11 +14,15 @@ pub struct Renderer {
     config: wgpu::SurfaceConfiguration,
     shade: wgpu::RenderPipeline,
     pick: wgpu::RenderPipeline,
+    marker: wgpu::RenderPipeline,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     depth: wgpu::TextureView,
     pick_target: wgpu::Texture,
     geometry: Option<(wgpu::Buffer, wgpu::Buffer, wgpu::Buffer, u32)>,
+    /// Seed markers: instances of (position, RGBA), their count, and their radius in pixels.
+    markers: Option<(wgpu::Buffer, u32)>,
+    marker_radius: f32,
 }
 
 impl Renderer {
@@ -45,7 +51,7 @@ impl Renderer {
         });
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("uniforms"),
-            size: 80,
+            size: UNIFORM_FLOATS as u64 * 4,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -70,8 +76,9 @@ impl Renderer {
         });
         let shade = pipeline(&device, &pipeline_layout, &shader, "fs_shade", config.format);
         let pick = pipeline(&device, &pipeline_layout, &shader, "fs_pick", PICK);
+        let marker = marker_pipeline(&device, &pipeline_layout, config.format);
         let (depth, pick_target) = targets(&device, width, height);
-        Ok(Renderer { device, queue, surface, config, shade, pick, uniforms, bind_group, depth, pick_target, geometry: None })
+        Ok(Renderer { device, queue, surface, config, shade, pick, marker, uniforms, bind_group, depth, pick_target, geometry: None, markers: None, marker_radius: 5.0 })
     }
 
     /// Follows a canvas resize (in device pixels).
@@ -104,13 +111,25 @@ impl Renderer {
         }
     }
 
+    /// Seed markers: #S instances of 16 bytes (x, y, z as f32, then RGBA), `radius` in device
+    /// pixels.
+    pub fn set_markers(&mut self, instances: &[u8], radius: f32) {
+        let count = (instances.len() / 16) as u32;
+        self.marker_radius = radius;
+        self.markers = (count > 0).then(|| {
+            let buffer = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some("markers"), contents: &instances[..count as usize * 16], usage: wgpu::BufferUsages::VERTEX });
+            (buffer, count)
+        });
+    }
+
     fn draw(&self, camera: &Camera, view: &wgpu::TextureView, pipeline: &wgpu::RenderPipeline, clear: wgpu::Color) -> wgpu::CommandEncoder {
-        let mut data = [0f32; 20];
+        let mut data = [0f32; UNIFORM_FLOATS];
         data[..16].copy_from_slice(camera.view_proj().as_slice());
         let eye = camera.eye();
         let to_eye = nalgebra::Vector3::new(eye.x - camera.target[0], eye.y - camera.target[1], eye.z - camera.target[2]);
         let light = camera.to_model(nalgebra::Vector3::new(to_eye.x, to_eye.y + 0.3 * to_eye.norm(), to_eye.z));
         data[16..19].copy_from_slice(&[light.x, light.y, light.z]);
+        data[20..23].copy_from_slice(&[self.config.width as f32, self.config.height as f32, self.marker_radius]);
         self.queue.write_buffer(&self.uniforms, 0, bytemuck_f32(&data));
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         {
@@ -138,6 +157,13 @@ impl Renderer {
                 pass.set_vertex_buffer(1, color.slice(..));
                 pass.set_vertex_buffer(2, face.slice(..));
                 pass.draw(0..*n, 0..1);
+            }
+            // Markers are drawn, not picked: a click picks the face under them.
+            if let (Some((instances, count)), true) = (&self.markers, std::ptr::eq(pipeline, &self.shade)) {
+                pass.set_pipeline(&self.marker);
+                pass.set_bind_group(0, &self.bind_group, &[]);
+                pass.set_vertex_buffer(0, instances.slice(..));
+                pass.draw(0..6, 0..*count);
             }
         }
         encoder
@@ -244,6 +270,38 @@ fn pipeline(device: &wgpu::Device, layout: &wgpu::PipelineLayout, shader: &wgpu:
         fragment: Some(wgpu::FragmentState {
             module: shader,
             entry_point: Some(fragment),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// The seed markers' pipeline: one quad per instance, depth-tested but not written.
+fn marker_pipeline(device: &wgpu::Device, layout: &wgpu::PipelineLayout, format: wgpu::TextureFormat) -> wgpu::RenderPipeline {
+    const INSTANCE: [wgpu::VertexAttribute; 2] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Unorm8x4];
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("markers"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("markers.wgsl").into()),
+    });
+    let buffers = [Some(wgpu::VertexBufferLayout { array_stride: 16, step_mode: wgpu::VertexStepMode::Instance, attributes: &INSTANCE })];
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("markers"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState { module: &shader, entry_point: Some("vs_marker"), compilation_options: Default::default(), buffers: &buffers },
+        primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH,
+            depth_write_enabled: Some(false),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_marker"),
             compilation_options: Default::default(),
             targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
         }),

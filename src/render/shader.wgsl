@@ -1,6 +1,7 @@
 struct Uniforms {
     view_proj: mat4x4<f32>,
     light: vec4<f32>,
+    viewport: vec4<f32>,
 };
 @group(0) @binding(0) var<uniform> u: Uniforms;
 

@@ -40,6 +40,7 @@ impl View {
         let grey = vec![180u8; m.face_count() * 12];
         if let Ok(mut r) = self.renderer.try_borrow_mut() {
             r.set_mesh(&attributes, &ids, &grey);
+            r.set_markers(&[], 4.0);
         }
         self.faces = m.face_count();
         let b = crate::mesh::BoundingBox::of(&m.positions).unwrap_or(crate::mesh::BoundingBox { min: [0.0; 3], max: [1.0; 3] });
@@ -59,6 +60,20 @@ impl View {
         if let Ok(mut r) = self.renderer.try_borrow_mut() {
             r.set_colors(&rgba);
         }
+    }
+
+    /// Seeds drawn as discs `radius` device pixels wide at any zoom: #S×3 `positions` (model
+    /// units) and #S×4 RGBA `colors` (alpha 255 for the user's seeds, less for carried ones).
+    pub fn set_markers(&mut self, positions: &[f32], colors: &[u8]) -> Result<(), JsError> {
+        if positions.len() % 3 != 0 || colors.len() != positions.len() / 3 * 4 {
+            return Err(JsError::new(&format!("{} marker coordinates for {} colour bytes", positions.len(), colors.len())));
+        }
+        let instances: Vec<u8> = positions.chunks_exact(3).zip(colors.chunks_exact(4)).flat_map(|(p, c)| p.iter().flat_map(|x| x.to_le_bytes()).chain(c.iter().copied()).collect::<Vec<u8>>()).collect();
+        let radius = 4.0 * web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()) as f32;
+        if let Ok(mut r) = self.renderer.try_borrow_mut() {
+            r.set_markers(&instances, radius);
+        }
+        Ok(())
     }
 
     pub fn resize(&mut self, width: u32, height: u32) {
@@ -129,3 +144,4 @@ impl View {
         })
     }
 }
+

@@ -152,6 +152,45 @@ test('a drag on the frame paints with the brush, right-drag erases, Ctrl+Z undoe
   for (let i = 0; i < 5; i++) await page.keyboard.press('[');
 });
 
+test('seeds are drawn as markers that stay visible when zoomed far out', async () => {
+  const { page } = browser;
+  const sample = core.sample_frame(120);
+  const [p, ix, truth] = [sample.positions(), sample.indices(), sample.truth()];
+  const facingViewer = (f) => {
+    const c = [0, 1, 2].map((k) => [0, 1, 2].map((a) => p[3 * ix[3 * f + k] + a]));
+    const u = c[1].map((v, a) => v - c[0][a]), w = c[2].map((v, a) => v - c[0][a]);
+    const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    return n[2] / Math.hypot(...n) > 0.9;
+  };
+  const candidates = [...truth.keys()].filter((f) => truth[f] === 1 && facingViewer(f));
+  const faces = [0.1, 0.3, 0.5, 0.7, 0.9].map((q) => candidates[Math.floor(q * candidates.length)]);
+  const seeds = { labels: ['tenon', 'circle', 'bridge'], seeds: faces.map((face) => ({ face, label: 1 })) };
+  await page.locator('#seeds-file').setInputFiles({ name: 'five.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(seeds)) });
+  await page.getByRole('status').filter({ hasText: 'Loaded 5 seeds' }).waitFor();
+  await page.getByRole('button', { name: 'Frame model' }).click();
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, 1600); // five times farther: a face is a pixel or less
+  await page.waitForTimeout(300);
+  const shot = decodePng(await page.locator('#view').screenshot());
+  // The markers' dark ring, counted in a small window around each seed's face.
+  const ringPixels = async (face) => {
+    const at = await page.evaluate((f) => window.lunette.screenPointOf(f), face);
+    const [cx, cy] = [Math.round((at.x - box.x) * shot.width / box.width), Math.round((at.y - box.y) * shot.height / box.height)];
+    let n = 0;
+    for (let y = cy - 8; y <= cy + 8; y++) for (let x = cx - 8; x <= cx + 8; x++) {
+      const i = 4 * (y * shot.width + x);
+      if ([0, 1, 2].every((k) => shot.pixels[i + k] < 45)) n += 1;
+    }
+    return n;
+  };
+  const counts = [];
+  for (const face of faces) counts.push(await ringPixels(face));
+  assert.ok(counts.filter((n) => n >= 12).length >= 4, `dark ring pixels around each seed: ${counts.join(', ')}`);
+  await page.keyboard.press('Control+z'); // the seeds before this test come back
+  await page.getByRole('button', { name: 'Frame model' }).click();
+});
+
 test('Export glTF writes a GLB with one named material per label', async () => {
   const download = browser.page.waitForEvent('download');
   await browser.page.getByRole('button', { name: 'Export glTF' }).click();
