@@ -28,7 +28,7 @@ const state = {
   // The piece (#F) and named part (#F) of each face, faces per piece, faces to highlight.
   pieces: null, faceParts: null, pieceFaces: null, highlight: null,
   // Frames opened together ({frames, current}), and the labelling of all of them while it runs.
-  catalogue: { frames: [], current: -1 }, labelling: null,
+  catalogue: { frames: [], current: -1 }, labelling: null, catalogueFaults: {},
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -563,7 +563,8 @@ async function labelAll() {
       setProgress(null); $('#cancel').hidden = true;
       say(`Labelled ${labelled} of ${order.length} frames from the templates${failed ? `; ${failed} could not be labelled (see the list)` : ''}.`);
     },
-  });
+  }, state.catalogueFaults);
+  state.catalogueFaults = {};
 }
 
 /** One zip of every labelled frame: `<name>-labelled.glb`, `<name>.seg`, and the label names. */
@@ -705,6 +706,8 @@ window.lunette = {
   lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */
   exhaustWorkerMemory: () => state.worker.postMessage({ type: 'exhaust-memory' }),
+  /** The next "Label all" runs frame `name`'s worker out of memory `times` times first. */
+  exhaustCatalogueWorker: (name, times) => { state.catalogueFaults = { ...state.catalogueFaults, [name]: times }; },
   /** Milliseconds per orbit step and redraw, over `n` frames (ends with a GPU readback). */
   async benchFrames(n) {
     const start = performance.now();

@@ -65,10 +65,12 @@ export function render(ul, frames, current, onSelect) {
  * Labels `frames[i]` for each index of `order` from `templates`, in a worker of its own.
  * `hooks`: progress(frame index, stage, fraction), labelled(frame index, result), failed(frame
  * index, message), done(). A worker that dies is replaced and the frame tried once more; a frame
- * that kills it twice (too large for this browser) fails and the others go on.
+ * that kills it twice (too large for this browser) fails and the others go on. `faults` (for
+ * tests): frame name → how many times its worker is made to run out of memory first.
  * Returns {cancel()}.
  */
-export function labelAll(frames, order, templates, hooks) {
+export function labelAll(frames, order, templates, hooks, faults = {}) {
+  const exhaust = new Map(Object.entries(faults));
   let worker = null;
   let position = 0;
   let retried = false;
@@ -78,6 +80,8 @@ export function labelAll(frames, order, templates, hooks) {
     if (cancelled) return;
     if (position >= order.length) { worker?.terminate(); hooks.done(); return; }
     const i = order[position];
+    const name = frames[i].name;
+    if (exhaust.get(name) > 0) { exhaust.set(name, exhaust.get(name) - 1); worker.postMessage({ type: 'exhaust-memory' }); return; }
     worker.postMessage({ type: 'label-frame', index: i, source: { type: 'open', names: frames[i].names, contents: frames[i].contents } });
   };
   const advance = () => { position += 1; retried = false; next(); };

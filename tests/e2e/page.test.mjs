@@ -491,6 +491,23 @@ test('three frames opened at once are labelled from a one-frame library and expo
   page.removeAllListeners('dialog');
 });
 
+test('a catalogue worker that dies is replaced and resumes; a frame that kills it twice is named and skipped', async () => {
+  const { page } = browser;
+  const gltf = path.join(shared, 'psb-glasses/gltf');
+  await page.locator('#file').setInputFiles(['41.glb', '46.glb', '42-split.glb'].map((f) => path.join(gltf, f)));
+  await page.getByRole('status').filter({ hasText: 'Opened 3 frames' }).waitFor({ timeout: 30000 });
+  // 41 runs its worker out of memory once (as a passing fault would), 46 every time (as a frame
+  // too large for the browser would).
+  await page.evaluate(() => window.lunette.exhaustCatalogueWorker('41.glb', 1));
+  await page.evaluate(() => window.lunette.exhaustCatalogueWorker('46.glb', 2));
+  await page.getByRole('button', { name: 'Label all from templates' }).click();
+  await page.getByRole('status').filter({ hasText: 'Labelled 2 of 3 frames' }).waitFor({ timeout: 180000 });
+  const statuses = await page.getByRole('list', { name: 'Frames' }).getByRole('listitem').locator('.status').allTextContents();
+  assert.match(statuses[0], /^labelled/);
+  assert.match(statuses[1], /^failed: too large for this browser/);
+  assert.match(statuses[2], /^labelled/);
+});
+
 test('no request left the page origin and nothing threw', async () => {
   const foreign = browser.requests.filter((u) => !u.startsWith(browser.url) && !u.startsWith('data:') && !u.startsWith('blob:'));
   assert.deepEqual(foreign, []);
