@@ -33,14 +33,36 @@ pub fn functional_map(
     target_descriptors: &DMatrix<f64>,
     options: &FmapOptions,
 ) -> DMatrix<f64> {
-    let k = options.k.min(source.values.len()).min(target.values.len());
-    let a = source.project(source_descriptors, k);
-    let b = target.project(target_descriptors, k);
-    let ops_s = multiplication_operators(source, source_descriptors, k);
-    let ops_t = multiplication_operators(target, target_descriptors, k);
-    let mask = DMatrix::from_fn(k, k, |i, j| (target.values[i] - source.values[j]).powi(2));
-    let energy = Energy::new(&a, &b, ops_s, ops_t, mask, options);
-    conjugate_gradients(&energy, k)
+    functional_maps(source, target, source_descriptors, target_descriptors, options, &[options.k]).remove(0)
+}
+
+/// As [`functional_map`], one map (k×k) per basis size in `sizes`: the descriptors' coefficients
+/// and multiplication operators are computed once, for the largest.
+pub fn functional_maps(
+    source: &SpectralBasis,
+    target: &SpectralBasis,
+    source_descriptors: &DMatrix<f64>,
+    target_descriptors: &DMatrix<f64>,
+    options: &FmapOptions,
+    sizes: &[usize],
+) -> Vec<DMatrix<f64>> {
+    let available = source.values.len().min(target.values.len());
+    let largest = sizes.iter().copied().max().unwrap_or(0).min(available);
+    let a = source.project(source_descriptors, largest);
+    let b = target.project(target_descriptors, largest);
+    let ops_s = multiplication_operators(source, source_descriptors, largest);
+    let ops_t = multiplication_operators(target, target_descriptors, largest);
+    sizes
+        .iter()
+        .map(|&size| {
+            let k = size.min(largest);
+            let top = |m: &DMatrix<f64>| m.view((0, 0), (k, k)).into_owned();
+            let mask = DMatrix::from_fn(k, k, |i, j| (target.values[i] - source.values[j]).powi(2));
+            let (a, b) = (a.rows(0, k).into_owned(), b.rows(0, k).into_owned());
+            let energy = Energy::new(&a, &b, ops_s.iter().map(top).collect(), ops_t.iter().map(top).collect(), mask, options);
+            conjugate_gradients(&energy, k)
+        })
+        .collect()
 }
 
 /// The quadratic energy's parts, each weight already divided by the term's typical size.

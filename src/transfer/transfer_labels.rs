@@ -121,13 +121,17 @@ fn largest_piece_share(s: &Segmenter) -> f64 {
 fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Result<DMatrix<f64>, SegmentError> {
     let positions = &target.mesh.welded.mesh.positions;
     let rows = strided(positions.len(), MAPPED_TARGET_VERTICES);
-    let (mapped, _) = spectral_point_map(t.segmenter.basis()?, target.basis()?, &rows, &PointMapOptions::default());
-    // The carried labels only place seeds and weigh confidence, so on a large target the
-    // vertices between the mapped ones borrow the map of the nearest.
     let tree = PointIndex::new(&rows.iter().map(|&v| positions[v]).collect::<Vec<_>>());
-    let pull: Vec<usize> = positions.iter().map(|&p| mapped[tree.nearest(p)]).collect();
     let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
-    Ok(face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex))
+    let maps = spectral_point_map(t.segmenter.basis()?, target.basis()?, &rows, &PointMapOptions::default());
+    let mut p = DMatrix::zeros(target.areas.len(), classes);
+    for (mapped, _) in &maps {
+        // The carried labels only place seeds and weigh confidence, so on a large target the
+        // vertices between the mapped ones borrow the map of the nearest.
+        let pull: Vec<usize> = positions.iter().map(|&q| mapped[tree.nearest(q)]).collect();
+        p += face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex);
+    }
+    Ok(p / maps.len().max(1) as f64)
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
