@@ -28,14 +28,16 @@ function timed(cmd, args) {
   return { seconds: timing.factorise + timing.iterate, memory: timing.peak_memory_bytes, values, timing };
 }
 
-function scipy(prefix) {
+function scipy(prefix, k = K) {
   if (!fs.existsSync(python)) return null;
-  return JSON.parse(run(python, [path.join(root, 'bench/scipy_eigs.py'), prefix, String(K)]).stdout);
+  return JSON.parse(run(python, [path.join(root, 'bench/scipy_eigs.py'), prefix, String(k)]).stdout);
 }
 
+/** Largest relative difference over the nonzero eigenvalues: a null eigenvalue (one per piece)
+ *  is 0 up to rounding in both, so its relative difference says nothing. */
 function maxRelativeDifference(a, b) {
   const scale = Math.abs(a[a.length - 1]);
-  return Math.max(...a.map((x, i) => Math.abs(x - b[i]) / Math.max(Math.abs(x), 1e-6 * scale)));
+  return Math.max(0, ...a.flatMap((x, i) => (Math.abs(x) > 1e-8 * scale ? [Math.abs(x - b[i]) / Math.abs(x)] : [])));
 }
 
 const big = path.join(out, 'psb46-subdivided-x3.off');
@@ -44,13 +46,14 @@ const meshes = fs.readdirSync(shared).filter((f) => f.endsWith('.off')).sort().m
 meshes.push(big);
 
 const rows = [];
-for (const mesh of meshes) {
+/** One row: `mesh` by the three solvers, k eigenpairs; `matrices` also writes L and M for scipy. */
+function measure(mesh, k) {
   const prefix = path.join(out, path.basename(mesh, '.off'));
-  const native = timed(lunette, ['spectrum', mesh, '--k', String(K), '--timings', '--matrices', prefix]);
-  const wasm = timed('node', [path.join(root, 'scripts/lunette.mjs'), 'spectrum', mesh, '--k', String(K), '--timings']);
-  const reference = scipy(prefix);
+  const native = timed(lunette, ['spectrum', mesh, '--k', String(k), '--timings', '--matrices', prefix]);
+  const wasm = timed('node', [path.join(root, 'scripts/lunette.mjs'), 'spectrum', mesh, '--k', String(k), '--timings']);
+  const reference = scipy(prefix, k);
   const row = {
-    mesh: path.basename(mesh),
+    mesh: path.basename(mesh) + (k === K ? '' : `, k = ${k}`),
     vertices: native.timing.vertices,
     native: native.seconds,
     wasm: wasm.seconds,
@@ -62,11 +65,14 @@ for (const mesh of meshes) {
   rows.push(row);
   console.error(JSON.stringify(row));
 }
+for (const mesh of meshes) measure(mesh, K);
+// The goal for twice the eigenpairs, on the large mesh only (about a minute per solver).
+measure(big, 2 * K);
 
 const f = (x, d = 2) => (x === null ? '—' : x.toFixed(d));
 const mb = (b) => `${Math.round(b / 2 ** 20)}`;
 const lines = [
-  `Machine: ${os.cpus()[0].model}, ${os.cpus().length} cores, ${Math.round(os.totalmem() / 2 ** 30)} GiB; k = ${K}, shift −0.01.`,
+  `Machine: ${os.cpus()[0].model}, ${os.cpus().length} cores, ${Math.round(os.totalmem() / 2 ** 30)} GiB; k = ${K} unless said, shift −0.01.`,
   '',
   '| mesh | vertices | native s | wasm s | scipy s | wasm / scipy | native / scipy | max rel. diff vs scipy | native MiB | wasm MiB |',
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|',

@@ -69,7 +69,12 @@ fn extend(
     let mut beta = 0.0;
     for j in from..m {
         op(basis.col(j), &mut w);
-        let h = basis.orthogonalise(&mut w, j + 1);
+        let local = basis.recurrence(&mut w, j, (j > from).then(|| t[(j - 1, j)]));
+        let mut h = basis.orthogonalise(&mut w, j + 1);
+        h[j] += local.0;
+        if j > from {
+            h[j - 1] += local.1;
+        }
         for i in 0..=j {
             t[(i, j)] = h[i];
             t[(j, i)] = h[i];
@@ -154,6 +159,24 @@ impl<'a> Basis<'a> {
         self.orthogonalise(&mut w, j);
         let norm = self.m_norm(&w);
         self.set_col(j, w.iter().map(|x| x / norm));
+    }
+
+    /// The three-term recurrence's step: removes β·v_{j−1} (β, the previous off-diagonal, when
+    /// column j − 1 is in the recurrence) and then w's M-projection on v_j; returns (α, β). What
+    /// is left for full reorthogonalisation is then small, so its second pass rarely runs.
+    fn recurrence(&self, w: &mut [f64], j: usize, beta: Option<f64>) -> (f64, f64) {
+        let beta = beta.unwrap_or(0.0);
+        if beta != 0.0 {
+            for (x, v) in w.iter_mut().zip(self.col(j - 1)) {
+                *x -= beta * v;
+            }
+        }
+        let vj = self.col(j);
+        let alpha: f64 = w.iter().zip(vj).zip(self.mass).map(|((x, v), m)| x * v * m).sum();
+        for (x, v) in w.iter_mut().zip(vj) {
+            *x -= alpha * v;
+        }
+        (alpha, beta)
     }
 
     /// Removes from w its M-projection on columns 0..cols; returns the coefficients. A second
