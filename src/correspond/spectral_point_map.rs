@@ -19,7 +19,7 @@ pub struct PointMapOptions {
 
 impl Default for PointMapOptions {
     fn default() -> Self {
-        PointMapOptions { fmap: FmapOptions::default(), energies: 100, descriptor_step: 5, samples: 2500, sizes: &[40, 45, 50] }
+        PointMapOptions { fmap: FmapOptions::default(), energies: 100, descriptor_step: 5, samples: 2500, sizes: &[45, 50] }
     }
 }
 
