@@ -1,6 +1,7 @@
 // Page benchmark, in headless Chromium (WebGL2 through SwiftShader, i.e. on the CPU: a real GPU
 // is much faster): first labels after Segment on a freshly opened 56k-face frame, a re-segment,
-// labelling that frame from a one-frame template library (spectrum included), and orbit +
+// labelling that frame from a one-frame template library (spectrum included), a catalogue of
+// three frames labelled from it, and orbit +
 // redraw on a frame of about 100k faces. Run after bench/segment.mjs (its frames and seeds).
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -64,6 +65,10 @@ try {
   const transferSeconds = await pageSeconds(() => page.getByRole('button', { name: 'Label from templates' }).click(), () => status('Labelled from the template'));
   await loadSeeds(260);
   const correctedSeconds = await segment();
+  // A catalogue: three frames opened at once, labelled from the same template.
+  const catalogue = [170, 200, 230].map(generated);
+  await seconds(() => page.locator('#file').setInputFiles(catalogue), () => status('Opened 3 frames'));
+  const catalogueSeconds = await seconds(() => page.getByRole('button', { name: 'Label all from templates' }).click(), () => status('Labelled 3 of 3 frames'));
   await open(generated(380));
   const bigFaces = await page.locator('[data-stat="faces"]').textContent();
   await page.evaluate(() => window.lunette.benchFrames(5));
@@ -80,6 +85,7 @@ try {
     `| save a 150-resolution frame as template (waits for its spectrum) | ${saveSeconds.toFixed(2)} |`,
     `| label the ${faces}-face frame from that template, right after the re-segment | ${transferSeconds.toFixed(2)} |`,
     `| Segment with 30 seeds and the carried ones | ${correctedSeconds.toFixed(2)} |`,
+    `| open three frames (resolution 170, 200, 230) at once, then "Label all from templates" | ${catalogueSeconds.toFixed(2)} |`,
     '',
     `Orbit + redraw of the ${bigFaces}-face frame: ${ms.toFixed(1)} ms per frame (${(1000 / ms).toFixed(1)} frames/s).`,
   ];
