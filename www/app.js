@@ -1,6 +1,6 @@
 // The page: the wasm core renders the mesh (wgpu on WebGL2), the user seeds faces, a worker
 // segments, and the result colours the mesh. Nothing leaves the page.
-import init, { open_mesh, sample_frame, zip_files, View } from './pkg/lunette.js';
+import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 import * as store from './store.js';
 import * as library from './templates.js';
 import { GREY, labelColour, colourOf } from './colours.js';
@@ -8,6 +8,7 @@ import { SpectrumJob } from './spectrum.js';
 import * as pieces from './pieces.js';
 import { wireCanvas } from './canvas.js';
 import * as catalogue from './catalogue.js';
+import * as frames from './catalogue-panel.js';
 
 const SAMPLE_RESOLUTION = 120;
 /** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
@@ -213,7 +214,7 @@ function startWorker() {
       state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
       showUnseeded(); renderResult(); paint(); persist(); say('Segmented.');
-      setFrameStatus({ status: 'checked' });
+      frames.setFrameStatus({ status: 'checked' });
     } else if (data.type === 'transferred') {
       checkpoint();
       state.labels = state.transferNames;
@@ -223,7 +224,7 @@ function startWorker() {
       state.lastSeconds = (performance.now() - state.started) / 1000;
       state.uncertain = data.confidence ? Uint8Array.from(data.confidence, (c) => (c < 0.5 ? 1 : 0)) : null;
       showUnseeded(); renderPalette(); renderResult(); paint(); persist();
-      setFrameStatus({ status: 'labelled', uncertain: uncertainPercent(data.confidence) });
+      frames.setFrameStatus({ status: 'labelled', uncertain: uncertainPercent(data.confidence) });
       const from = data.templates === 1 ? 'the template' : `${data.templates} templates`;
       say(`Labelled from ${from}: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
     } else if (data.type === 'error') {
@@ -460,154 +461,18 @@ async function openFiles(fileList) {
   try {
     const contents = await Promise.all(files.map(async (f) => new Uint8Array(await f.arrayBuffer())));
     const names = files.map((f) => f.name);
-    const frames = catalogue.framesOf(names, contents);
-    if (frames.length > 1) { await openCatalogue(frames); return; }
+    const opened = catalogue.framesOf(names, contents);
+    if (opened.length > 1) { await frames.openCatalogue(opened); return; }
     const mesh = open_mesh(names, contents);
     await show(mesh, { type: 'open', names, contents });
     warn('');
     say(`Opened ${mesh.summary().file}.`);
-    closeCatalogue();
+    frames.closeCatalogue();
   } catch (error) {
     // The mesh already on screen stays: a bad file must not cost the user their work.
     warn(`Could not open the file: ${error.message ?? error}`);
     say('');
   }
-}
-
-// ---- The catalogue: frames opened together.
-
-function renderCatalogue() {
-  const { frames, current } = state.catalogue;
-  $('#catalogue-section').hidden = frames.length < 2;
-  const done = frames.filter((f) => f.status === 'labelled' || f.status === 'checked').length;
-  $('#catalogue-title').textContent = `Frames (${done} of ${frames.length} labelled)`;
-  catalogue.render($('#catalogue'), frames, current, selectFrame);
-}
-
-function saveCatalogue() {
-  catalogue.save({ frames: state.catalogue.frames, current: state.catalogue.current });
-}
-
-async function openCatalogue(frames) {
-  state.labelling?.cancel();
-  state.labelling = null;
-  state.catalogue = { frames, current: -1 };
-  renderCatalogue();
-  saveCatalogue();
-  await selectFrame(0);
-  say(`Opened ${frames.length} frames: "Label all from templates" labels them, Page Down / Page Up moves between them.`);
-}
-
-function closeCatalogue() {
-  if (state.catalogue.frames.length === 0) return;
-  state.labelling?.cancel();
-  state.labelling = null;
-  state.catalogue = { frames: [], current: -1 };
-  catalogue.clear();
-  renderCatalogue();
-}
-
-/** Shows frame `i` of the catalogue with its seeds and labels; the frame on screen stays if it cannot be read. */
-async function selectFrame(i) {
-  const frame = state.catalogue.frames[i];
-  if (!frame) return;
-  try {
-    const mesh = open_mesh(frame.names, frame.contents);
-    state.catalogue.current = i;
-    await show(mesh, { type: 'open', names: frame.names, contents: frame.contents });
-    frame.key = fingerprint();
-    warn('');
-  } catch (error) {
-    Object.assign(frame, { status: 'failed', message: String(error.message ?? error) });
-    warn(`Could not open ${frame.name}: ${frame.message}`);
-  }
-  renderCatalogue();
-  saveCatalogue();
-}
-
-/** Sets the shown frame's status in the catalogue, if it belongs to one. */
-function setFrameStatus(change) {
-  const frame = state.catalogue.frames[state.catalogue.current];
-  if (!frame) return;
-  Object.assign(frame, change);
-  renderCatalogue();
-  saveCatalogue();
-}
-
-async function labelAll() {
-  const { frames } = state.catalogue;
-  const order = [...frames.keys()].filter((i) => frames[i].status === 'new' || frames[i].status === 'failed');
-  if (order.length === 0) { say('Every frame is labelled already.'); return; }
-  const templates = await usableTemplates();
-  if (!templates) return;
-  const names = [...templates[0].labels];
-  let labelled = 0, failed = 0;
-  $('#cancel').hidden = false;
-  state.labelling = catalogue.labelAll(frames, order, templates, {
-    progress: (i, stage, fraction) => setProgress(`${frames[i].name} (${order.indexOf(i) + 1} of ${order.length}): ${stage}`, fraction),
-    labelled: async (i, data) => {
-      labelled += 1;
-      const carried = [...data.seedFaces].map((f, k) => [f, data.seedLabels[k]]);
-      await store.save(data.key, { labels: names, seeds: [], carried, result: [...data.labels], uncertain: [...data.uncertainFaces] });
-      Object.assign(frames[i], { status: 'labelled', uncertain: data.uncertain, key: data.key });
-      renderCatalogue(); saveCatalogue();
-      if (i === state.catalogue.current && state.mesh && fingerprint() === data.key) await selectFrame(i);
-    },
-    failed: (i, message) => {
-      failed += 1;
-      Object.assign(frames[i], { status: 'failed', message });
-      renderCatalogue(); saveCatalogue();
-    },
-    done: () => {
-      state.labelling = null;
-      setProgress(null); $('#cancel').hidden = true;
-      say(`Labelled ${labelled} of ${order.length} frames from the templates${failed ? `; ${failed} could not be labelled (see the list)` : ''}.`);
-    },
-  }, state.catalogueFaults);
-  state.catalogueFaults = {};
-}
-
-/** One zip of every labelled frame: `<name>-labelled.glb`, `<name>.seg`, and the label names. */
-async function exportAll() {
-  const { frames } = state.catalogue;
-  const stems = catalogue.stems(frames);
-  const names = [], contents = [], labels = {}, missing = [];
-  const encode = (text) => new TextEncoder().encode(text);
-  for (const [i, frame] of frames.entries()) {
-    const saved = frame.key && await store.load(frame.key);
-    if (!saved?.result) { missing.push(frame.name); continue; }
-    let mesh = null;
-    try {
-      mesh = open_mesh(frame.names, frame.contents);
-      const result = Uint32Array.from(saved.result);
-      const colors = Uint8Array.from(saved.labels.flatMap((_, k) => labelColour(k)));
-      names.push(`${stems[i]}-labelled.glb`, `${stems[i]}.seg`);
-      contents.push(mesh.export_glb(result, saved.labels, colors), encode(mesh.labels_to_seg(result)));
-      labels[stems[i]] = saved.labels;
-    } catch (error) {
-      missing.push(`${frame.name} (${error.message ?? error})`);
-    } finally {
-      mesh?.free();
-    }
-  }
-  if (names.length === 0) { warn('No frame is labelled yet: "Label all from templates" first.'); return; }
-  names.push('labels.json');
-  contents.push(encode(JSON.stringify({ frames: labels }, null, 2)));
-  try {
-    download(zip_files(names, contents), 'lunette-frames.zip', 'application/zip');
-    state.dirty = false;
-    say(`Exported ${Object.keys(labels).length} frames${missing.length ? `; not labelled yet: ${missing.join(', ')}` : ''}.`);
-  } catch (error) {
-    warn(`Could not export: ${error.message ?? error}`);
-  }
-}
-
-/** A catalogue open before a reload comes back, on the frame that was shown. */
-async function restoreCatalogue() {
-  const saved = await catalogue.load();
-  if (!saved?.frames || saved.frames.length < 2) return;
-  state.catalogue = { frames: saved.frames, current: -1 };
-  await selectFrame(Math.min(Math.max(0, saved.current ?? 0), saved.frames.length - 1));
 }
 
 function wireControls() {
@@ -620,8 +485,8 @@ function wireControls() {
     if (state.labelling) { state.labelling.cancel(); state.labelling = null; setProgress(null); $('#cancel').hidden = true; say('Cancelled: the frames labelled so far keep their labels.'); return; }
     state.requests++; startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.');
   });
-  $('#label-all').addEventListener('click', labelAll);
-  $('#export-all').addEventListener('click', exportAll);
+  $('#label-all').addEventListener('click', frames.labelAll);
+  $('#export-all').addEventListener('click', frames.exportAll);
   $('#export-labels').addEventListener('click', exportLabels);
   $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
@@ -647,7 +512,7 @@ function wireControls() {
     if ((e.key === 'PageDown' || e.key === 'PageUp') && state.catalogue.frames.length > 1) {
       e.preventDefault();
       const n = state.catalogue.frames.length;
-      selectFrame((state.catalogue.current + (e.key === 'PageDown' ? 1 : n - 1)) % n);
+      frames.selectFrame((state.catalogue.current + (e.key === 'PageDown' ? 1 : n - 1)) % n);
       return;
     }
     if (e.key === '[' || e.key === ']') {
@@ -664,6 +529,8 @@ function wireControls() {
   window.addEventListener('drop', (e) => { e.preventDefault(); document.body.classList.remove('dragging'); openFiles(e.dataTransfer.files); });
 }
 
+frames.connect({ state, show, say, warn, setProgress, fingerprint, usableTemplates, download });
+
 async function main() {
   wireControls();
   renderPalette();
@@ -678,7 +545,7 @@ async function main() {
     wireCanvas(state, { paint, checkpoint, persist, draw });
     await show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
     say('Sample frame loaded.');
-    await restoreCatalogue();
+    await frames.restoreCatalogue();
   } catch (error) {
     warn(`Lunette could not start: ${error.message ?? error}`);
   }

@@ -485,8 +485,8 @@ test('three frames opened at once are labelled from a one-frame library and expo
   const seg43 = await page.evaluate(() => window.lunette.seg());
   await page.reload();
   await page.locator('[data-stat="file"]').filter({ hasText: '43.gltf' }).waitFor({ timeout: 30000 });
+  await frames.nth(1).and(page.locator('[aria-current="true"]')).waitFor();
   assert.equal(await frames.count(), 3);
-  assert.equal(await frames.nth(1).getAttribute('aria-current'), 'true');
   assert.deepEqual(await page.evaluate(() => window.lunette.seg()), seg43);
   page.removeAllListeners('dialog');
 });
