@@ -9,6 +9,7 @@ import * as pieces from './pieces.js';
 import { wireCanvas } from './canvas.js';
 import * as catalogue from './catalogue.js';
 import * as frames from './catalogue-panel.js';
+import { uncertainMask, uncertainPercent } from './confidence.js';
 
 const SAMPLE_RESOLUTION = 120;
 /** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
@@ -34,8 +35,7 @@ const state = {
 
 /** A key that tells this mesh from others: name and welded counts. */
 function fingerprint() {
-  const s = state.mesh.summary();
-  return `${s.file}|${s.faces}|${s.vertices}`;
+  return store.fingerprintOf(state.mesh.summary());
 }
 
 function persist() {
@@ -192,17 +192,6 @@ function setProgress(stage, fraction) {
   bar.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
 }
 
-/** Share of the surface (percent, rounded) whose transferred label has confidence below 0.5. */
-function uncertainPercent(confidence) {
-  if (!state.areas || !confidence) return 0;
-  let low = 0, total = 0;
-  for (let f = 0; f < confidence.length; f++) {
-    total += state.areas[f];
-    if (confidence[f] < 0.5) low += state.areas[f];
-  }
-  return total > 0 ? Math.round((100 * low) / total) : 0;
-}
-
 function startWorker() {
   state.worker?.terminate();
   state.workerReady = false;
@@ -222,11 +211,12 @@ function startWorker() {
       state.carried = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
-      state.uncertain = data.confidence ? Uint8Array.from(data.confidence, (c) => (c < 0.5 ? 1 : 0)) : null;
+      state.uncertain = data.confidence ? uncertainMask(data.confidence) : null;
       showUnseeded(); renderPalette(); renderResult(); paint(); persist();
-      frames.setFrameStatus({ status: 'labelled', uncertain: uncertainPercent(data.confidence) });
+      const uncertain = uncertainPercent(state.areas, data.confidence);
+      frames.setFrameStatus({ status: 'labelled', uncertain });
       const from = data.templates === 1 ? 'the template' : `${data.templates} templates`;
-      say(`Labelled from ${from}: ${uncertainPercent(data.confidence)} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
+      say(`Labelled from ${from}: ${uncertain} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
     } else if (data.type === 'error') {
       setProgress(null); $('#cancel').hidden = true;
       warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);

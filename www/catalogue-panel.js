@@ -31,6 +31,7 @@ export async function openCatalogue(frames) {
   state.labelling = null;
   state.catalogue = { frames, current: -1 };
   renderCatalogue();
+  await catalogue.saveFiles(frames);
   saveCatalogue();
   await selectFrame(0);
   say(`Opened ${frames.length} frames: "Label all from templates" labels them, Page Down / Page Up moves between them.`);
@@ -63,13 +64,18 @@ export async function selectFrame(i) {
   saveCatalogue();
 }
 
-/** Sets the shown frame's status in the catalogue, if it belongs to one. */
-export function setFrameStatus(change) {
-  const frame = state.catalogue.frames[state.catalogue.current];
+/** Changes frame `i`'s entry (status, …), shown and kept. */
+function updateFrame(i, change) {
+  const frame = state.catalogue.frames[i];
   if (!frame) return;
   Object.assign(frame, change);
   renderCatalogue();
   saveCatalogue();
+}
+
+/** Sets the shown frame's status in the catalogue, if it belongs to one. */
+export function setFrameStatus(change) {
+  updateFrame(state.catalogue.current, change);
 }
 
 export async function labelAll() {
@@ -87,14 +93,12 @@ export async function labelAll() {
       labelled += 1;
       const carried = [...data.seedFaces].map((f, k) => [f, data.seedLabels[k]]);
       await store.save(data.key, { labels: names, seeds: [], carried, result: [...data.labels], uncertain: [...data.uncertainFaces] });
-      Object.assign(frames[i], { status: 'labelled', uncertain: data.uncertain, key: data.key });
-      renderCatalogue(); saveCatalogue();
+      updateFrame(i, { status: 'labelled', uncertain: data.uncertain, key: data.key });
       if (i === state.catalogue.current && state.mesh && fingerprint() === data.key) await selectFrame(i);
     },
     failed: (i, message) => {
       failed += 1;
-      Object.assign(frames[i], { status: 'failed', message });
-      renderCatalogue(); saveCatalogue();
+      updateFrame(i, { status: 'failed', message });
     },
     done: () => {
       state.labelling = null;

@@ -5,6 +5,8 @@
 import * as store from './store.js';
 
 const KEY = 'catalogue';
+/** The frames' files, kept apart: written once when opened, not at every change of status. */
+const FILES = 'catalogue-files';
 const MESH = /\.(gltf|glb|off|obj|stl|ply)$/i;
 /** Files a mesh may refer to (glTF buffers and images, OBJ materials): they go with every frame. */
 const COMPANION = /\.(bin|png|jpe?g|webp|ktx2|mtl)$/i;
@@ -38,9 +40,17 @@ export function statusText(frame) {
   return frame.status;
 }
 
-export const save = (catalogue) => store.save(KEY, catalogue);
-export const load = () => store.load(KEY);
-export const clear = () => store.remove(KEY);
+/** Keeps the frames' files ({names, contents} each), in the list's order. */
+export const saveFiles = (frames) => store.save(FILES, frames.map(({ names, contents }) => ({ names, contents })));
+/** Keeps the list ({frames, current}) without the files. */
+export const save = ({ frames, current }) => store.save(KEY, { current, frames: frames.map(({ names, contents, ...rest }) => rest) });
+/** The list kept, with its files; undefined if either is missing. */
+export async function load() {
+  const [saved, files] = await Promise.all([store.load(KEY), store.load(FILES)]);
+  if (!saved?.frames || files?.length !== saved.frames.length) return undefined;
+  return { current: saved.current, frames: saved.frames.map((f, i) => ({ ...f, ...files[i] })) };
+}
+export const clear = () => Promise.all([store.remove(KEY), store.remove(FILES)]);
 
 /** Renders `frames` into `ul`; `current` is marked, a click calls `onSelect(index)`. */
 export function render(ul, frames, current, onSelect) {

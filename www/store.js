@@ -22,6 +22,9 @@ async function run(mode, action) {
   });
 }
 
+/** The key that tells a mesh from others, from its summary: file name and welded counts. */
+export const fingerprintOf = (summary) => `${summary.file}|${summary.faces}|${summary.vertices}`;
+
 /** Saves `value` under `key` (a mesh fingerprint). */
 export const save = (key, value) => run('readwrite', (s) => s.put(value, key)).catch(() => {});
 /** As `save`, but a failure (storage full, say) rejects, for callers that must say so. */

@@ -8,6 +8,8 @@
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker).
 // Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, error.
 import init, { SegmentSession, TemplateLibrary, exhaust_memory } from './pkg/lunette.js';
+import { fingerprintOf } from './store.js';
+import { uncertainMask, uncertainPercent } from './confidence.js';
 
 let prepared = null;
 const ready = init();
@@ -35,15 +37,21 @@ function spectrumOf(source) {
   postMessage({ type: 'spectrum', values, vectors }, [values.buffer, vectors.buffer]);
 }
 
+/** A library of `templates` ({name, source, spectrum, result}), each prepared with its spectrum. */
+function templateLibrary(templates, classes) {
+  const library = new TemplateLibrary(classes);
+  templates.forEach((t, i) => {
+    const stage = `template ${i + 1} of ${templates.length} (${t.name})`;
+    progress(stage, 0);
+    library.add(withSpectrum(prepare(t.source), t.spectrum, stage), Uint32Array.from(t.result));
+  });
+  return library;
+}
+
 function transfer({ templates, classes }) {
   if (!prepared) throw new Error('the mesh is still being prepared');
-  const library = new TemplateLibrary(classes);
+  const library = templateLibrary(templates, classes);
   try {
-    templates.forEach((t, i) => {
-      const stage = `template ${i + 1} of ${templates.length} (${t.name})`;
-      progress(stage, 0);
-      library.add(withSpectrum(prepare(t.source), t.spectrum, stage), Uint32Array.from(t.result));
-    });
     withSpectrum(prepared, null, 'spectrum');
     progress('transfer', 0.5);
     const out = prepared.transfer_from(library);
@@ -58,12 +66,8 @@ let catalogueLibrary = null;
 
 function catalogueTemplates({ templates, classes }) {
   catalogueLibrary?.free();
-  catalogueLibrary = new TemplateLibrary(classes);
-  templates.forEach((t, i) => {
-    const stage = `template ${i + 1} of ${templates.length} (${t.name})`;
-    progress(stage, 0);
-    catalogueLibrary.add(withSpectrum(prepare(t.source), t.spectrum, stage), Uint32Array.from(t.result));
-  });
+  catalogueLibrary = null;
+  catalogueLibrary = templateLibrary(templates, classes);
 }
 
 /** Labels one frame of a catalogue from its templates; the previous frame is freed first. */
@@ -74,14 +78,10 @@ function labelFrame({ index, source }) {
   prepared = prepare(source);
   progress('labelling', 0.5);
   const out = prepared.transfer_from(catalogueLibrary);
-  const s = prepared.summary();
-  const areas = prepared.areas();
-  let low = 0, total = 0;
-  areas.forEach((a, f) => { total += a; if (out.confidence[f] < 0.5) low += a; });
   postMessage({
-    type: 'frame-labelled', index, key: `${s.file}|${s.faces}|${s.vertices}`, labels: out.labels,
-    uncertainFaces: out.confidence.map((c) => (c < 0.5 ? 1 : 0)), seedFaces: out.seedFaces, seedLabels: out.seedLabels,
-    uncertain: total > 0 ? Math.round((100 * low) / total) : 0,
+    type: 'frame-labelled', index, key: fingerprintOf(prepared.summary()), labels: out.labels,
+    uncertainFaces: uncertainMask(out.confidence), seedFaces: out.seedFaces, seedLabels: out.seedLabels,
+    uncertain: uncertainPercent(prepared.areas(), out.confidence),
   });
 }
 

@@ -1,11 +1,9 @@
 use super::{product, SpectralBasis};
 use nalgebra::DMatrix;
 
-/// Settings of [`functional_map`].
+/// Settings of [`functional_maps`] (the basis sizes are its argument).
 #[derive(Debug, Clone, Copy)]
 pub struct FmapOptions {
-    /// Basis functions on each side.
-    pub k: usize,
     /// Relative weights of the descriptors' fit, commutativity with the Laplacians and with
     /// the descriptors' multiplication operators (each term first scaled to a comparable size).
     pub descriptor_weight: f64,
@@ -15,29 +13,18 @@ pub struct FmapOptions {
 
 impl Default for FmapOptions {
     fn default() -> Self {
-        FmapOptions { k: 50, descriptor_weight: 1.0, laplacian_weight: 1e-2, commutativity_weight: 1e-1 }
+        FmapOptions { descriptor_weight: 1.0, laplacian_weight: 1e-2, commutativity_weight: 1e-1 }
     }
 }
 
-/// The functional map C (k×k) taking coefficients on `source`'s basis to `target`'s, from
-/// descriptors that should agree at corresponding points (`source_descriptors` #Vs×d,
-/// `target_descriptors` #Vt×d):
+/// Functional maps C (k×k, one per k in `sizes`) taking coefficients on `source`'s basis to
+/// `target`'s, from descriptors that should agree at corresponding points
+/// (`source_descriptors` #Vs×d, `target_descriptors` #Vt×d):
 /// min w₁‖C A − B‖² + w₂ Σ_ij (λt_i − λs_j)² C_ij² + w₃ Σ_d ‖C Dₛ − Dₜ C‖²,
 /// A, B the descriptors' coefficients and Dₛ, Dₜ the multiplication by descriptor d in each
 /// basis (Nogneng & Ovsjanikov 2017: without it, descriptors alone leave a symmetric frame's
 /// front and temples interchangeable). The energy is quadratic: conjugate gradients solve it.
-pub fn functional_map(
-    source: &SpectralBasis,
-    target: &SpectralBasis,
-    source_descriptors: &DMatrix<f64>,
-    target_descriptors: &DMatrix<f64>,
-    options: &FmapOptions,
-) -> DMatrix<f64> {
-    functional_maps(source, target, source_descriptors, target_descriptors, options, &[options.k]).remove(0)
-}
-
-/// As [`functional_map`], one map (k×k) per basis size in `sizes`: the descriptors' coefficients
-/// and multiplication operators are computed once, for the largest.
+/// The coefficients and operators are computed once, for the largest size.
 pub fn functional_maps(
     source: &SpectralBasis,
     target: &SpectralBasis,

@@ -9,7 +9,7 @@ mod spectral_basis;
 mod spectral_point_map;
 mod wks;
 
-pub use functional_map::{functional_map, functional_maps, FmapOptions};
+pub use functional_map::{functional_maps, FmapOptions};
 pub use label_distribution::{face_label_distribution, vertex_label_distribution};
 pub use nearest_rows::nearest_rows;
 pub use product::product;

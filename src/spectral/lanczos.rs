@@ -69,11 +69,13 @@ fn extend(
     let mut beta = 0.0;
     for j in from..m {
         op(basis.col(j), &mut w);
-        let local = basis.recurrence(&mut w, j, (j > from).then(|| t[(j - 1, j)]));
+        // The previous off-diagonal, when column j − 1 is in the recurrence (not a kept Ritz vector).
+        let previous = if j > from { t[(j - 1, j)] } else { 0.0 };
+        let alpha = basis.recurrence(&mut w, j, previous);
         let mut h = basis.orthogonalise(&mut w, j + 1);
-        h[j] += local.0;
+        h[j] += alpha;
         if j > from {
-            h[j - 1] += local.1;
+            h[j - 1] += previous;
         }
         for i in 0..=j {
             t[(i, j)] = h[i];
@@ -161,11 +163,10 @@ impl<'a> Basis<'a> {
         self.set_col(j, w.iter().map(|x| x / norm));
     }
 
-    /// The three-term recurrence's step: removes β·v_{j−1} (β, the previous off-diagonal, when
-    /// column j − 1 is in the recurrence) and then w's M-projection on v_j; returns (α, β). What
-    /// is left for full reorthogonalisation is then small, so its second pass rarely runs.
-    fn recurrence(&self, w: &mut [f64], j: usize, beta: Option<f64>) -> (f64, f64) {
-        let beta = beta.unwrap_or(0.0);
+    /// The three-term recurrence's step: removes β·v_{j−1} (β = 0 when there is none), then
+    /// w's M-projection α on v_j; returns α. What is left for full reorthogonalisation is then
+    /// small, so its second pass rarely runs.
+    fn recurrence(&self, w: &mut [f64], j: usize, beta: f64) -> f64 {
         if beta != 0.0 {
             for (x, v) in w.iter_mut().zip(self.col(j - 1)) {
                 *x -= beta * v;
@@ -176,7 +177,7 @@ impl<'a> Basis<'a> {
         for (x, v) in w.iter_mut().zip(vj) {
             *x -= alpha * v;
         }
-        (alpha, beta)
+        alpha
     }
 
     /// Removes from w its M-projection on columns 0..cols; returns the coefficients. A second
