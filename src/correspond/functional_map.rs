@@ -1,4 +1,4 @@
-use super::{product, SpectralBasis};
+use super::{product, symmetric_product, SpectralBasis};
 use nalgebra::DMatrix;
 
 /// Settings of [`functional_maps`] (the basis sizes are its argument).
@@ -129,7 +129,7 @@ fn multiplication_operators(basis: &SpectralBasis, descriptors: &DMatrix<f64>, k
         .column_iter()
         .map(|d| {
             let weighted = DMatrix::from_fn(phi.nrows(), k, |r, c| phi[(r, c)] * basis.mass[r] * d[r]);
-            product(&phi, true, &weighted, false)
+            symmetric_product(&phi, &weighted)
         })
         .collect()
 }

@@ -12,7 +12,7 @@ mod wks;
 pub use functional_map::{functional_maps, FmapOptions};
 pub use label_distribution::{face_label_distribution, vertex_label_distribution};
 pub use nearest_rows::nearest_rows;
-pub use product::product;
+pub use product::{product, symmetric_product};
 pub use spectral_basis::SpectralBasis;
 pub use spectral_point_map::{spectral_point_map, strided, PointMapOptions};
 pub use wks::wks;

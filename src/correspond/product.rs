@@ -16,3 +16,20 @@ fn view(m: &DMatrix<f64>, transpose: bool) -> MatRef<'_, f64> {
     let r = MatRef::from_column_major_slice(m.as_slice(), m.nrows(), m.ncols());
     if transpose { r.transpose() } else { r }
 }
+
+/// aᵀ·b for a product known to be symmetric (a, b #n×k → k×k): faer computes the lower
+/// half only, about half the work, and it is mirrored.
+pub fn symmetric_product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    use faer::linalg::matmul::triangular::{matmul, BlockStructure};
+    let k = a.ncols();
+    let mut out = DMatrix::zeros(k, k);
+    let dst = MatMut::from_column_major_slice_mut(out.as_mut_slice(), k, k);
+    let rect = BlockStructure::Rectangular;
+    matmul(dst, BlockStructure::TriangularLower, Accum::Replace, view(a, true), rect, view(b, false), rect, 1.0, Par::Seq);
+    for j in 0..k {
+        for i in 0..j {
+            out[(i, j)] = out[(j, i)];
+        }
+    }
+    out
+}

@@ -6,6 +6,7 @@ mod common;
 mod archive;
 mod bad_input;
 mod cli;
+mod correspond;
 mod generate;
 mod mesh_import;
 mod model;
