@@ -86,9 +86,10 @@ pub enum Command {
         /// A folder for each target's <stem>.txt of confidences.
         #[arg(long)]
         confidence_out_dir: Option<String>,
-        /// auto (fmap for frames in one piece, aligned for frames in many: the best measured),
-        /// fmap (functional map between the spectra), aligned (rigid alignment, seeds where the
-        /// copied labels are clear), copy (nearest face after rigid alignment), nearest or eigen
+        /// auto (fmap for frames in one piece; for frames in many, copy when all mark their lenses
+        /// as see-through materials, else aligned: the best measured), fmap (functional map
+        /// between the spectra), aligned (rigid alignment, seeds where the copied labels are
+        /// clear), copy (nearest face of the same kind after rigid alignment), nearest or eigen
         /// (seeds carried after rigid alignment: known to be worse; kept for comparison).
         #[arg(long, default_value = "auto")]
         rule: String,
@@ -146,8 +147,8 @@ pub enum Command {
         #[arg(long)]
         verbose: bool,
         /// Then N clicks of a simulated user, each in the largest wrong region, segmenting
-        /// again from the clicks and the carried seeds (as the page's Segment after a transfer;
-        /// not for `copy`, which carries none). The confidence column stays the transfer's.
+        /// again from the clicks and the carried seeds (as the page's Segment after a transfer).
+        /// The confidence column stays the transfer's.
         #[arg(long, default_value_t = 0)]
         corrections: usize,
     },

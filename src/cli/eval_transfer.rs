@@ -107,7 +107,7 @@ fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: Transfer
     let mut got = transfer_labels(&templates, classes, &target.segmenter, rule).map_err(|e| format!("{}: {e}", target.id))?;
     let s = &target.segmenter;
     let mut clicks = Vec::new();
-    // `copy` carries no seeds: a correction would segment from the clicks alone.
+    // Rules that carry no seeds (`nearest` found none): a correction would segment from the clicks alone.
     let corrections = if got.seeds.is_empty() { 0 } else { corrections };
     for _ in 0..corrections {
         let Some(click) = simulate_correction(&s.graph, &s.areas, &got.labels, &target.truth) else { break };

@@ -24,7 +24,7 @@ pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use front_view::front_view;
 pub use load::{load_mesh, LoadedMesh, MeshSummary};
-pub use parts::{part_of_faces, Part};
+pub use parts::{part_of_faces, see_through_faces, Part};
 pub use point_index::PointIndex;
 pub use read::{read_mesh, MeshFormat, ReadOptions};
 pub use topology::{topology, Topology, NO_FACE};

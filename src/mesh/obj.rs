@@ -20,7 +20,7 @@ pub fn read_obj(bytes: &[u8]) -> Result<(TriMesh, Vec<Part>), MeshError> {
             faces: m.indices.chunks_exact(3).map(|f| [f[0], f[1], f[2]]).collect(),
         };
         part.validate()?;
-        push_part(&mut parts, model.name.clone(), part.faces.len());
+        push_part(&mut parts, model.name.clone(), part.faces.len(), false);
         mesh.append(&part);
     }
     Ok((mesh, parts))

@@ -77,7 +77,7 @@ pub fn read_mesh(
     }
     let format = MeshFormat::detect(name, bytes).ok_or_else(|| MeshError::UnknownFormat(name.to_string()))?;
     let whole = |mesh: TriMesh| {
-        let parts = vec![Part { name: name.to_string(), faces: 0..mesh.faces.len() }];
+        let parts = vec![Part { name: name.to_string(), faces: 0..mesh.faces.len(), see_through: false }];
         (mesh, parts)
     };
     let (mesh, parts) = match format {

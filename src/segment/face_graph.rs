@@ -1,6 +1,6 @@
 use crate::mesh::NO_FACE;
 use crate::mesh::trimesh::{cross, dot, norm, sub};
-use crate::mesh::{LoadedMesh, TriMesh};
+use crate::mesh::{part_of_faces, LoadedMesh, TriMesh};
 
 /// The dual graph of a mesh: faces joined across manifold edges, weighted by how smoothly the
 /// surface continues there (Lai et al. 2008), so that walks and labels stop at creases.
@@ -18,7 +18,8 @@ pub struct FaceGraph {
 #[derive(Debug, Clone, Copy)]
 pub struct FaceEdge {
     pub faces: [u32; 2],
-    /// The length of the mesh edge they share.
+    /// The length of the mesh edge they share, as the cut prices it (scaled down on a border
+    /// between the file's parts).
     pub length: f64,
 }
 
@@ -28,14 +29,22 @@ pub const LAI_CONVEX_FACTOR: f64 = 0.2;
 /// not only (0 loses at 3 seeds; docs/segmentation.md, "The constants' own measurements").
 pub const CREASE_CONVEX_FACTOR: f64 = 0.02;
 
+/// Where two of the file's parts (glTF primitives: a lens and its rim welded together) meet:
+/// the walk's weight and the cut's price of border length are scaled by these, a border the
+/// modeller drew (docs/segmentation.md, "Frames in many pieces").
+const PART_BORDER_WEIGHT: f64 = 0.01;
+const PART_BORDER_LENGTH: f64 = 0.1;
+
 /// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral
-/// distance, η = 1 across concave edges and `convex_factor` across convex ones.
+/// distance, η = 1 across concave edges and `convex_factor` across convex ones, and lower
+/// still across a border between two of the file's parts.
 pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let m = &mesh.welded.mesh;
     let outward = outward_signs(mesh);
     let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f).map(|c| c * outward[f])).collect();
     let centroids = m.centroids();
-    let mut pairs: Vec<(u32, u32, f64, f64)> = Vec::new();
+    let part = part_of_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize));
+    let mut pairs: Vec<(u32, u32, f64, f64, bool)> = Vec::new();
     for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
         let corners = m.corners(f);
         for (k, &g) in across.iter().enumerate() {
@@ -45,7 +54,8 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
                 let concave = dot(sub(centroids[g], centroids[f]), normals[f]) > 0.0;
                 let eta = if concave { 1.0 } else { convex_factor };
                 let length = norm(sub(corners[k], corners[(k + 1) % 3]));
-                pairs.push((f as u32, g as u32, eta * (1.0 - cos), length));
+                let across = part[f] != part[g];
+                pairs.push((f as u32, g as u32, eta * (1.0 - cos), length * if across { PART_BORDER_LENGTH } else { 1.0 }, across));
             }
         }
     }
@@ -55,8 +65,8 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let mean = bent.iter().sum::<f64>() / bent.len().max(1) as f64;
     let mut neighbours = vec![Vec::new(); m.face_count()];
     let mut edges = Vec::with_capacity(pairs.len());
-    for (f, g, d, length) in pairs {
-        let weight = if mean > 0.0 { (-d / mean).exp() } else { 1.0 };
+    for (f, g, d, length, across) in pairs {
+        let weight = if mean > 0.0 { (-d / mean).exp() } else { 1.0 } * if across { PART_BORDER_WEIGHT } else { 1.0 };
         neighbours[f as usize].push((g, weight));
         neighbours[g as usize].push((f, weight));
         edges.push(FaceEdge { faces: [f, g], length });

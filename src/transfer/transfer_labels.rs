@@ -1,5 +1,6 @@
 use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Similarity, TransferRule};
-use crate::mesh::PointIndex;
+use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
+use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
@@ -19,8 +20,8 @@ pub struct Transferred {
     pub labels: Vec<u32>,
     /// #F in [0, 1]: how much the templates agree on each face's label.
     pub confidence: Vec<f64>,
-    /// The seeds (face, label) the labels were segmented from (none for `copy`): a user's
-    /// correction segments from them and the user's own seeds.
+    /// The seeds (face, label) the labels were segmented from (for `copy`, placed the same way
+    /// without segmenting): a user's correction segments from them and the user's own seeds.
     pub seeds: Vec<(usize, u32)>,
     /// Seconds spent carrying the labels (correspondence or alignment), placing seeds and
     /// segmenting, and computing confidence.
@@ -42,6 +43,9 @@ const MAPPED_TARGET_VERTICES: usize = 6000;
 
 /// Seeds placed per label from the carried labels, as many as a careful user places.
 const SEEDS_PER_LABEL: usize = 10;
+/// Seeds per label placed on a copy's labels, and how many of them on its borders: enough that
+/// a correction's re-segment keeps what the copy had right (docs/transfer.md, "Lenses").
+const COPY_SEEDS: (usize, usize) = (30, 10);
 
 /// Labels for `target` (#F welded faces over `classes` labels) from `templates`, by `rule`.
 /// Several templates are fused per face: their label distributions are averaged. `fmap`
@@ -70,7 +74,14 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {
         TransferRule::Nearest | TransferRule::Eigen => (target.segment_carried(&carried, classes)?, carried),
-        TransferRule::Copy => (argmax(&p), Vec::new()),
+        // The copy's own labels, and the seeds a careful user would place on them, for a
+        // correction to segment from.
+        TransferRule::Copy => {
+            let labels = argmax(&p);
+            let (per_label, on_border) = COPY_SEEDS;
+            let seeds = simulate_seeds(&target.mesh.welded.mesh, &target.graph, &labels, per_label, on_border);
+            (labels, seeds)
+        }
         TransferRule::Fmap | TransferRule::Aligned | TransferRule::Auto => {
             let seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
             (target.segment(&seeds, classes, Method::Default)?, seeds)
@@ -88,11 +99,17 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
 const ONE_PIECE_SHARE: f64 = 0.9;
 
 impl TransferRule {
-    /// The rule `Auto` stands for on these meshes; any other rule is itself.
+    /// The rule `Auto` stands for on these meshes; any other rule is itself. Frames in one
+    /// piece: `fmap`. In many pieces: `copy` when every frame marks its lenses (see-through
+    /// faces), whose per-face copy then keeps the lens borders that the seeds' segmentation
+    /// blurs where a lens is welded to its rim; `aligned` otherwise (docs/transfer.md).
     pub fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
         let one_piece = |s: &Segmenter| largest_piece_share(s) >= ONE_PIECE_SHARE;
+        let marks_lenses = |s: &Segmenter| s.mesh.parts.iter().any(|p| p.see_through);
+        let all = |test: &dyn Fn(&Segmenter) -> bool| test(target) && templates.iter().all(|t| test(t.segmenter));
         match self {
-            TransferRule::Auto if one_piece(target) && templates.iter().all(|t| one_piece(t.segmenter)) => TransferRule::Fmap,
+            TransferRule::Auto if all(&one_piece) => TransferRule::Fmap,
+            TransferRule::Auto if all(&marks_lenses) => TransferRule::Copy,
             TransferRule::Auto => TransferRule::Aligned,
             rule => rule,
         }
@@ -135,13 +152,26 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
-/// `align`: principal axes with a sign search, then ICP) has brought the target onto it.
+/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
+/// both frames have see-through faces (lenses), each face looks among the template's faces of
+/// its own kind: a lens sits inside its rim, and rims differ in width between frames.
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
+    let (kind_s, kind_t) = (see_through(&t.segmenter.mesh), see_through(&target.mesh));
+    let split = kind_s.contains(&true) && kind_t.contains(&true);
+    let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
+    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
+    let trees = faces.clone().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
     let mut p = DMatrix::zeros(target.areas.len(), classes);
-    let tree = PointIndex::new(&centroids);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
-        p[(f, t.labels[tree.nearest(sim.apply(c))] as usize)] = 1.0;
+        let k = (split && kind_t[f]) as usize;
+        p[(f, t.labels[faces[k][trees[k].nearest(sim.apply(c))]] as usize)] = 1.0;
     }
     p
 }
+
+/// Whether each welded face (#F) is drawn see-through.
+fn see_through(mesh: &LoadedMesh) -> Vec<bool> {
+    see_through_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize))
+}
+

@@ -201,11 +201,34 @@ fn gltf_parts_keep_their_names_and_faces() {
     assert_eq!(parts.last().unwrap().faces.end, mesh.face_count());
     assert!(parts.windows(2).all(|w| w[0].faces.end == w[1].faces.start && !w[0].faces.is_empty()));
     let (_, off) = read_mesh("41.off", psb_off(41), &NoFiles, Default::default()).unwrap();
-    assert_eq!(off, vec![lunette::mesh::Part { name: "41.off".into(), faces: 0..14028 }]);
+    assert_eq!(off, vec![lunette::mesh::Part { name: "41.off".into(), faces: 0..14028, see_through: false }]);
     let of = lunette::mesh::part_of_faces(&parts, [0, parts[1].faces.start, mesh.face_count() - 1].into_iter());
     assert_eq!(of, vec![0, 1, 5]);
     let loaded = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
     assert_eq!((loaded.parts.len(), loaded.summary().parts), (6, 6));
+}
+
+#[test]
+fn see_through_materials_mark_the_lenses() {
+    for frame in ["eyeglasses", "plastic-sunglasses", "sport-b307"] {
+        let (gltf, bin, truth) = match frame {
+            "eyeglasses" => (shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
+            "plastic-sunglasses" => (shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+            _ => (shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+        };
+        let files = FileMap(vec![("scene.bin".into(), bin.to_vec())]);
+        let (_, parts) = read_mesh("scene.gltf", gltf, &files, Default::default()).unwrap();
+        let truth: Vec<u32> = String::from_utf8_lossy(truth).split_whitespace().map(|t| t.parse().unwrap()).collect();
+        let marked = lunette::mesh::see_through_faces(&parts, 0..truth.len());
+        // Class 2 is the lens: every lens face is marked, and nearly every marked face is lens
+        // (sport-b307 also blends a small decal on a temple).
+        let lens = (0..truth.len()).filter(|&f| truth[f] == 2);
+        assert!(lens.clone().all(|f| marked[f]), "{frame}: a lens face not marked");
+        let marked_lens = lens.count() as f64 / marked.iter().filter(|&&m| m).count() as f64;
+        assert!(marked_lens > 0.6, "{frame}: {marked_lens} of the marked faces are lens");
+    }
+    let (_, parts) = read_mesh("41.glb", shared!("psb-glasses/gltf/41.glb"), &NoFiles, Default::default()).unwrap();
+    assert!(parts.iter().all(|p| !p.see_through));
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::evaluate::{area_accuracy, simulate_correction};
+use lunette::evaluate::{area_accuracy, class_iou, simulate_correction};
 use lunette::segment::{user_seeds_first, Method, Segmenter};
 use lunette::transfer::{transfer_labels, Template, TransferRule};
 #[cfg(target_arch = "wasm32")]
@@ -150,14 +150,20 @@ fn real_frame(name: &str, gltf: &[u8], bin: &[u8], truth: &[u8]) -> (Segmenter, 
 }
 
 #[test]
-fn frames_in_many_pieces_transfer_after_alignment_by_default() {
+fn frames_in_many_pieces_transfer_lens_onto_lens_by_default() {
     let (a, la) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
     let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let template = [Template { segmenter: &a, labels: &la }];
     let auto = transfer_labels(&template, 5, &c, TransferRule::Auto).unwrap();
     let fmap = transfer_labels(&template, 5, &c, TransferRule::Fmap).unwrap();
     let (auto_acc, fmap_acc) = (area_accuracy(&auto.labels, &truth, &c.areas), area_accuracy(&fmap.labels, &truth, &c.areas));
-    eprintln!("sport-b307 → plastic sunglasses: auto ({:?}) {auto_acc:.4}, fmap {fmap_acc:.4}", auto.rule);
-    assert_eq!(auto.rule, TransferRule::Aligned, "many pieces: a spectrum per piece cannot carry the frame");
-    assert!(auto_acc >= 0.88 && auto_acc > fmap_acc + 0.1, "auto {auto_acc}, fmap {fmap_acc}");
+    let lens = class_iou(&auto.labels, &truth, &c.areas, 5)[2].unwrap();
+    eprintln!("sport-b307 → plastic sunglasses: auto ({:?}) {auto_acc:.4}, lens IoU {lens:.3}, fmap {fmap_acc:.4}", auto.rule);
+    assert_eq!(auto.rule, TransferRule::Copy, "many pieces, both with see-through lenses");
+    assert!(auto_acc >= 0.93 && auto_acc > fmap_acc + 0.1, "auto {auto_acc}, fmap {fmap_acc}");
+    assert!(lens >= 0.95, "lens IoU {lens}");
+    // A template that marks no lens (an OFF file) is aligned and segmented from its seeds.
+    let psb = Segmenter::new(crate::common::load("m.off", psb_off(41)), &Default::default());
+    let labels = vec![0; psb.areas.len()];
+    assert_eq!(TransferRule::Auto.resolve(&[Template { segmenter: &psb, labels: &labels }], &c), TransferRule::Aligned);
 }

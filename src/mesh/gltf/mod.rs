@@ -41,7 +41,7 @@ pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<(TriMesh,
             for primitive in m.primitives() {
                 let part = read_primitive(&primitive, &buffers)?;
                 let name = part_name(&node, wrapper.as_deref(), &m, &primitive, parts.len());
-                push_part(&mut parts, name, part.faces.len());
+                push_part(&mut parts, name, part.faces.len(), see_through(&primitive.material()));
                 mesh.append(&transformed(part, &world));
             }
         }
@@ -60,6 +60,11 @@ fn part_name(node: &gltf::Node, wrapper: Option<&str>, mesh: &gltf::Mesh, primit
         Some(material) if material != owner => format!("{owner} ({material})"),
         _ => owner,
     }
+}
+
+/// A blended or transmissive material: how lenses are drawn.
+fn see_through(material: &gltf::Material) -> bool {
+    material.alpha_mode() == gltf::material::AlphaMode::Blend || material.transmission().is_some_and(|t| t.transmission_factor() > 0.0)
 }
 
 type Matrix = [[f64; 4]; 4];
