@@ -139,11 +139,12 @@ fn generated_frames_of_other_proportions_transfer() {
     }
 }
 
-/// A real frame of `real-frames/` prepared, with its hand-made truth per welded face.
+/// A real frame of `real-frames/` prepared (its spectrum on demand: the rigid rules need none),
+/// with its hand-made truth per welded face.
 fn real_frame(name: &str, gltf: &[u8], bin: &[u8], truth: &[u8]) -> (Segmenter, Vec<u32>) {
     let files = lunette::mesh::FileMap(vec![("scene.bin".into(), bin.to_vec())]);
     let loaded = load_mesh(&format!("{name}.gltf"), gltf, &files, Default::default()).unwrap();
-    let s = Segmenter::with_spectrum(loaded, &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::new(loaded, &Default::default());
     let per_input: Vec<u32> = String::from_utf8_lossy(truth).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
     (s, truth)
@@ -155,13 +156,14 @@ fn frames_in_many_pieces_transfer_lens_onto_lens_by_default() {
     let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let template = [Template { segmenter: &a, labels: &la }];
     let auto = transfer_labels(&template, 5, &c, TransferRule::Auto).unwrap();
-    let fmap = transfer_labels(&template, 5, &c, TransferRule::Fmap).unwrap();
-    let (auto_acc, fmap_acc) = (area_accuracy(&auto.labels, &truth, &c.areas), area_accuracy(&fmap.labels, &truth, &c.areas));
+    let aligned = transfer_labels(&template, 5, &c, TransferRule::Aligned).unwrap();
+    let (auto_acc, aligned_acc) = (area_accuracy(&auto.labels, &truth, &c.areas), area_accuracy(&aligned.labels, &truth, &c.areas));
     let lens = class_iou(&auto.labels, &truth, &c.areas, 5)[2].unwrap();
-    eprintln!("sport-b307 → plastic sunglasses: auto ({:?}) {auto_acc:.4}, lens IoU {lens:.3}, fmap {fmap_acc:.4}", auto.rule);
+    eprintln!("sport-b307 → plastic sunglasses: auto ({:?}) {auto_acc:.4}, lens IoU {lens:.3}, aligned {aligned_acc:.4}", auto.rule);
     assert_eq!(auto.rule, TransferRule::Copy, "many pieces, both with see-through lenses");
-    assert!(auto_acc >= 0.93 && auto_acc > fmap_acc + 0.1, "auto {auto_acc}, fmap {fmap_acc}");
+    assert!(auto_acc >= 0.93, "auto {auto_acc}");
     assert!(lens >= 0.95, "lens IoU {lens}");
+    assert!(!auto.seeds.is_empty() && aligned_acc >= 0.9, "aligned {aligned_acc}, {} seeds for corrections", auto.seeds.len());
     // A template that marks no lens (an OFF file) is aligned and segmented from its seeds.
     let psb = Segmenter::new(crate::common::load("m.off", psb_off(41)), &Default::default());
     let labels = vec![0; psb.areas.len()];
