@@ -40,9 +40,9 @@ impl TemplateLibrary {
 impl SegmentSession {
     /// Labels this mesh from every template of `library`, their carried labels fused per face,
     /// by the default rule (functional maps between the spectra; for frames in many pieces, a
-    /// rigid alignment). Returns `{labels,
-    /// confidence, seedFaces, seedLabels}`: #F labels and confidences in [0, 1], and the carried
-    /// seeds a correction segments from with the user's own.
+    /// rigid alignment, lenses copied from lenses). Returns `{labels, confidence, seedFaces,
+    /// seedLabels}`: #F labels and confidences in [0, 1], and the carried seeds a correction
+    /// segments from with the user's own.
     pub fn transfer_from(&self, library: &TemplateLibrary) -> Result<JsValue, JsError> {
         let templates: Vec<Template> = library.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect();
         let result = transfer_labels(&templates, library.classes, &self.segmenter, TransferRule::Auto).map_err(js_error)?;
