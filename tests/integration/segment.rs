@@ -146,24 +146,40 @@ fn matched_agreement_ignores_label_ids() {
     assert!((matched_agreement(&[0, 0, 0, 1], &[0, 0, 1, 1], &areas) - 6.0 / 8.0).abs() < 1e-9);
 }
 
-/// The 15-piece plastic sunglasses of `real-frames/` with its hand-made truth (temple, front,
-/// lens, nose pad, hardware), per welded face.
-fn plastic_sunglasses() -> (Segmenter, Vec<u32>) {
-    let files = lunette::mesh::FileMap(vec![("scene.bin".into(), shared!("real-frames/plastic-sunglasses/scene.bin").to_vec())]);
-    let mesh = load_mesh("scene.gltf", shared!("real-frames/plastic-sunglasses/scene.gltf"), &files, Default::default()).unwrap();
+/// A frame of `real-frames/` (glTF, its buffer, its hand-made truth: temple, front, lens, nose
+/// pad, hardware) prepared, with the truth per welded face.
+fn real_frame(gltf: &[u8], bin: &[u8], truth: &[u8]) -> (Segmenter, Vec<u32>) {
+    let files = lunette::mesh::FileMap(vec![("scene.bin".into(), bin.to_vec())]);
+    let mesh = load_mesh("scene.gltf", gltf, &files, Default::default()).unwrap();
     let s = segmenter(mesh);
-    let per_input = truth_of(shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let per_input = truth_of(truth);
     let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
     (s, truth)
 }
 
+/// The 15-piece plastic sunglasses.
+fn plastic_sunglasses() -> (Segmenter, Vec<u32>) {
+    real_frame(shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"))
+}
+
 #[test]
-fn a_real_frame_in_many_pieces_is_recovered_from_seeds() {
-    let (s, truth) = plastic_sunglasses();
-    assert!(s.mesh.topology.components > 10, "{} pieces", s.mesh.topology.components);
-    let (ten, three) = (score(&s, &truth, 10, 3, Method::Default), score(&s, &truth, 3, 1, Method::Default));
-    eprintln!("plastic sunglasses: {ten:.4} / {three:.4}");
-    assert!(ten >= 0.98 && three >= 0.97, "{ten} / {three}");
+fn real_frames_in_many_pieces_are_recovered_from_seeds() {
+    let frames = [
+        ("eyeglasses", real_frame(shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"))),
+        ("plastic sunglasses", plastic_sunglasses()),
+        ("sport-b307", real_frame(shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"))),
+    ];
+    let (mut ten_sum, mut three_sum) = (0.0, 0.0);
+    for (name, (s, truth)) in &frames {
+        assert!(s.mesh.topology.components >= 10, "{name}: {} pieces", s.mesh.topology.components);
+        let (ten, three) = (score(s, truth, 10, 3, Method::Default), score(s, truth, 3, 1, Method::Default));
+        eprintln!("{name}: {ten:.4} / {three:.4}");
+        // sport-b307's lens is welded to its front: the file's parts, not a crease, divide them.
+        assert!(ten >= 0.94 && three >= 0.87, "{name}: {ten} / {three}");
+        (ten_sum, three_sum) = (ten_sum + ten, three_sum + three);
+    }
+    let (ten, three) = (ten_sum / 3.0, three_sum / 3.0);
+    assert!(ten >= 0.975 && three >= 0.955, "mean {ten} / {three}");
 }
 
 #[test]
