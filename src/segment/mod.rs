@@ -24,6 +24,7 @@ pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use graph_cut::shorten_borders;
+pub use max_flow::FlowNetwork;
 pub use method::Method;
 pub use nearest_seed_cores::{core_steps, nearest_seed_cores};
 pub use pipeline::Segmenter;

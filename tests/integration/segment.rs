@@ -246,3 +246,35 @@ fn a_spectrum_from_elsewhere_is_used_if_it_fits() {
     assert_eq!(given.spectrum().unwrap().values, eigen.values);
     assert_eq!(given.set_spectrum(eigen), Err(SegmentError::SpectrumSet));
 }
+
+/// The cut found costs what the cheapest of all 2^n cuts costs, on small random networks.
+#[test]
+fn min_cut_matches_brute_force() {
+    use rand_core::{Rng, SeedableRng};
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
+    let mut unit = move || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+    for trial in 0..400 {
+        let n = 2 + trial % 9;
+        let edges: Vec<(usize, usize, f64, f64)> = (0..2 * n + trial % 7)
+            .map(|_| ((unit() * n as f64) as usize, (unit() * n as f64) as usize, unit(), unit()))
+            .filter(|e| e.0 != e.1)
+            .collect();
+        let terminals: Vec<(f64, f64)> = (0..n).map(|_| (unit(), unit())).collect();
+        let cost = |source_side: &dyn Fn(usize) -> bool| {
+            let mut c = 0.0;
+            for &(a, b, ab, ba) in &edges {
+                c += match (source_side(a), source_side(b)) { (true, false) => ab, (false, true) => ba, _ => 0.0 };
+            }
+            for (v, &(s, t)) in terminals.iter().enumerate() {
+                c += if source_side(v) { t } else { s };
+            }
+            c
+        };
+        let best = (0..1u32 << n).map(|m| cost(&|v| m >> v & 1 == 1)).fold(f64::INFINITY, f64::min);
+        let mut net = lunette::segment::FlowNetwork::new(n);
+        edges.iter().for_each(|&(a, b, ab, ba)| net.add_edge(a, b, ab, ba));
+        terminals.iter().enumerate().for_each(|(v, &(s, t))| net.add_terminal(v, s, t));
+        let side = net.min_cut();
+        assert!((cost(&|v| side[v]) - best).abs() < 1e-9, "{} vs {best}", cost(&|v| side[v]));
+    }
+}
