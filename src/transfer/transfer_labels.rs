@@ -41,8 +41,9 @@ pub struct TransferTimings {
 /// At most this many target vertices go through the point map.
 const MAPPED_TARGET_VERTICES: usize = 6000;
 
-/// Seeds placed per label from the carried labels, as many as a careful user places.
-const SEEDS_PER_LABEL: usize = 10;
+/// Seeds placed per label from the carried labels: twice what a careful user places, which a
+/// one-template transfer gains by (docs/transfer.md, "Seeds per label").
+const SEEDS_PER_LABEL: usize = 20;
 /// Seeds per label placed on a copy's labels, and how many of them on its borders: enough that
 /// a correction's re-segment keeps what the copy had right (docs/transfer.md, "Lenses").
 const COPY_SEEDS: (usize, usize) = (30, 10);
