@@ -1,5 +1,4 @@
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef, Par};
+use super::product;
 use nalgebra::DMatrix;
 
 /// For each row of `queries` (#Q×d), the index of the nearest row of `points` (#P×d) in
@@ -17,7 +16,8 @@ pub fn nearest_rows(queries: &DMatrix<f64>, points: &DMatrix<f64>) -> Vec<usize>
     for start in (0..queries.nrows()).step_by(BLOCK) {
         let rows = BLOCK.min(queries.nrows() - start);
         let block = queries.rows(start, rows).map(|x| x as f32);
-        let dots = product32(&points32, &block);
+        // Points × queries: each query's dot products are one contiguous column.
+        let dots = product(&points32, false, &block, true);
         for (r, column) in dots.column_iter().enumerate() {
             let q = queries.row(start + r);
             let slack = SCREEN_ROUNDING * (largest + q.norm_squared());
@@ -46,12 +46,3 @@ const BLOCK: usize = 512;
 /// terms rounds by about d·2⁻²⁴ of it; 1e-4 covers d up to about 1,500.
 const SCREEN_ROUNDING: f64 = 1e-4;
 
-/// points · blockᵀ in single precision (#P×#B): each query's dot products are one column.
-fn product32(points: &DMatrix<f32>, block: &DMatrix<f32>) -> DMatrix<f32> {
-    let a = MatRef::from_column_major_slice(points.as_slice(), points.nrows(), points.ncols());
-    let b = MatRef::from_column_major_slice(block.as_slice(), block.nrows(), block.ncols()).transpose();
-    let mut out = DMatrix::zeros(points.nrows(), block.nrows());
-    let (rows, cols) = (out.nrows(), out.ncols());
-    matmul(MatMut::from_column_major_slice_mut(out.as_mut_slice(), rows, cols), Accum::Replace, a, b, 1.0f32, Par::Seq);
-    out
-}

@@ -2,17 +2,23 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::DMatrix;
 
-/// op(a)·op(b) (op: transposed when asked) by faer's blocked, SIMD matrix product, which in
-/// wasm is several times nalgebra's on the tall products of correspondence (#V×k).
-pub fn product(a: &DMatrix<f64>, transpose_a: bool, b: &DMatrix<f64>, transpose_b: bool) -> DMatrix<f64> {
+/// op(a)·op(b) (op: transposed when asked), in double or single precision, by faer's blocked,
+/// SIMD matrix product, which in wasm is several times nalgebra's on the tall products of
+/// correspondence (#V×k).
+pub fn product<T: Real>(a: &DMatrix<T>, transpose_a: bool, b: &DMatrix<T>, transpose_b: bool) -> DMatrix<T> {
     let (a, b) = (view(a, transpose_a), view(b, transpose_b));
     let mut out = DMatrix::zeros(a.nrows(), b.ncols());
     let (rows, cols) = (out.nrows(), out.ncols());
-    matmul(MatMut::from_column_major_slice_mut(out.as_mut_slice(), rows, cols), Accum::Replace, a, b, 1.0, Par::Seq);
+    matmul(MatMut::from_column_major_slice_mut(out.as_mut_slice(), rows, cols), Accum::Replace, a, b, T::one(), Par::Seq);
     out
 }
 
-fn view(m: &DMatrix<f64>, transpose: bool) -> MatRef<'_, f64> {
+/// f64 or f32, as both libraries take them.
+pub trait Real: faer::traits::RealField + nalgebra::RealField + Copy {}
+impl Real for f64 {}
+impl Real for f32 {}
+
+fn view<T: Real>(m: &DMatrix<T>, transpose: bool) -> MatRef<'_, T> {
     let r = MatRef::from_column_major_slice(m.as_slice(), m.nrows(), m.ncols());
     if transpose { r.transpose() } else { r }
 }

@@ -162,7 +162,7 @@ fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &
     let split = kind_s.contains(&true) && kind_t.contains(&true);
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
     let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
-    let trees = faces.clone().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
+    let trees = faces.each_ref().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
         let k = (split && kind_t[f]) as usize;
