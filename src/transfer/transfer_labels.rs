@@ -1,4 +1,4 @@
-use super::{align, carried_seeds, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, carried_seeds, merge_neck_parts, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -72,6 +72,10 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         };
     }
     p /= templates.len() as f64;
+    if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
+        let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect::<Result<_, _>>()?;
+        place_necks(target, &mut p, &merge_neck_parts(&parts))?;
+    }
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {
         TransferRule::Nearest | TransferRule::Eigen => (target.segment_carried(&carried, classes)?, carried),

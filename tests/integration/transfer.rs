@@ -1,13 +1,14 @@
 //! Labels carried from labelled templates: onto a posed, re-meshed, reordered copy, onto
 //! generated frames of other proportions, and between different PSB frames against semantic
-//! truth with labels kept as they come (front must stay front).
+//! truth with labels kept as they come (front must stay front); a bridge put back on the neck.
 
 use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction};
-use lunette::segment::{user_seeds_first, Method, Segmenter};
-use lunette::transfer::{transfer_labels, Template, TransferRule};
+use lunette::segment::{argmax, user_seeds_first, Method, Segmenter};
+use lunette::transfer::{neck_parts, place_necks, transfer_labels, Template, TransferRule};
+use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
@@ -54,9 +55,9 @@ fn rule_accuracy(source: &Segmenter, labels: &[u32], destination: &Segmenter, tr
     accuracy
 }
 
-/// A PSB model prepared, with its front/temple truth per welded face.
+/// A PSB model prepared (its spectrum on demand), with a semantic truth per welded face.
 fn psb_semantic(id: u32, lab: &[u8]) -> (Segmenter, Vec<u32>) {
-    let s = Segmenter::with_spectrum(crate::common::load("m.off", psb_off(id)), &Default::default(), &mut |_| true).unwrap();
+    let s = Segmenter::new(crate::common::load("m.off", psb_off(id)), &Default::default());
     let per_input: Vec<u32> = String::from_utf8_lossy(lab).split_whitespace().map(|t| t.parse().unwrap()).collect();
     let truth = s.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
     (s, truth)
@@ -112,6 +113,28 @@ fn front_and_temples_keep_their_meaning_on_other_frames() {
     let low_share: f64 = (0..truth.len()).filter(|&f| one.confidence[f] < 0.5).map(|f| c.areas[f]).sum::<f64>() / total;
     assert!(low_wrong > 3.0 * low_share, "errors below 0.5: {low_wrong:.3}, surface below 0.5: {low_share:.3}");
     assert!(one.confidence.iter().all(|c| (0.0..=1.0).contains(c)));
+}
+
+#[test]
+fn a_bridge_the_maps_lose_is_put_back_on_the_neck() {
+    let (a, la) = psb_semantic(42, shared!("psb-glasses/semantic3/42.lab"));
+    let (c, truth) = psb_semantic(45, shared!("psb-glasses/semantic3/45.lab"));
+    let parts = neck_parts(&a, &la, 3).unwrap();
+    let found: Vec<(u32, Vec<u32>)> = parts.iter().map(|p| (p.label, p.joins.clone())).collect();
+    assert_eq!(found, vec![(2, vec![1])], "the bridge, joining the rims, is 42's only neck");
+    // The carried labels as the point maps leave them: the target's bridge taken by its rims.
+    let mut p = DMatrix::zeros(truth.len(), 3);
+    for (f, &l) in truth.iter().enumerate() {
+        p[(f, if l == 2 { 1 } else { l as usize })] = 1.0;
+    }
+    place_necks(&c, &mut p, &parts).unwrap();
+    // The band where the bridge is at least as likely as the rim.
+    let labels: Vec<u32> = argmax(&p).iter().enumerate().map(|(f, &l)| if p[(f, 2)] >= 0.5 { 2 } else { l }).collect();
+    let iou = class_iou(&labels, &truth, &c.areas, 3);
+    eprintln!("42's bridge placed on 45: IoU {iou:.3?}");
+    assert!(iou[2].unwrap() >= 0.6 && iou[0].unwrap() == 1.0, "IoU {iou:.3?}");
+    let (b, lb) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    assert!(neck_parts(&b, &lb, 2).unwrap().is_empty(), "front and temples are no necks");
 }
 
 #[test]

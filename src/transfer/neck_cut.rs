@@ -1,0 +1,115 @@
+use crate::mesh::TriMesh;
+use crate::segment::FaceGraph;
+use crate::spectral::{fiedler, SpectralError};
+
+/// A region of faces ordered along its Fiedler vector, and where that order crosses the
+/// region's narrowest neck.
+#[derive(Debug, Clone)]
+pub struct NeckCut {
+    /// The region's faces (of its largest piece), in Fiedler order.
+    pub faces: Vec<usize>,
+    /// Per entry of `faces`: the share of the piece's area up to its middle, in [0, 1].
+    pub position: Vec<f64>,
+    /// The share of the area on the first side of the cut.
+    pub at: f64,
+}
+
+/// Each side of a neck holds at least this share of the region: a cut beside an end is no neck.
+const SIDE_SHARE: f64 = 0.2;
+/// The region's largest piece must hold this share of its area for one sweep to cover it.
+const PIECE_SHARE: f64 = 0.9;
+
+/// The narrowest balanced cut of the faces marked in `region` (#F) of `mesh`, over the face
+/// graph's edge lengths and #F `areas`: among the level sets of the Fiedler vector, the one of
+/// least length / √(smaller side's area). `None` when the region is not one piece or is too
+/// small to sweep.
+pub fn neck_cut(mesh: &TriMesh, graph: &FaceGraph, areas: &[f64], region: &[bool]) -> Result<Option<NeckCut>, SpectralError> {
+    let Some(faces) = largest_piece(graph, areas, region) else { return Ok(None) };
+    let values = face_values(mesh, &faces)?;
+    let mut order: Vec<usize> = (0..faces.len()).collect();
+    order.sort_by(|&a, &b| values[a].total_cmp(&values[b]));
+    let mut rank = vec![usize::MAX; areas.len()];
+    for (r, &i) in order.iter().enumerate() {
+        rank[faces[i]] = r;
+    }
+    let faces: Vec<usize> = order.iter().map(|&i| faces[i]).collect();
+    let total: f64 = faces.iter().map(|&f| areas[f]).sum();
+    let mut below = 0.0;
+    let mut position = Vec::with_capacity(faces.len());
+    let mut side = Vec::with_capacity(faces.len());
+    for &f in &faces {
+        position.push((below + areas[f] / 2.0) / total);
+        below += areas[f];
+        side.push(below / total);
+    }
+    let cut = cut_lengths(graph, &rank, faces.len());
+    let best = (0..faces.len())
+        .filter(|&r| side[r].min(1.0 - side[r]) >= SIDE_SHARE)
+        .min_by(|&a, &b| price(cut[a], side[a], total).total_cmp(&price(cut[b], side[b], total)));
+    Ok(best.map(|r| NeckCut { faces, position, at: side[r] }))
+}
+
+fn price(length: f64, side: f64, total: f64) -> f64 {
+    length / (side.min(1.0 - side) * total).sqrt()
+}
+
+/// The faces of the region's largest connected piece, if it holds `PIECE_SHARE` of its area.
+fn largest_piece(graph: &FaceGraph, areas: &[f64], region: &[bool]) -> Option<Vec<usize>> {
+    let mut piece = vec![usize::MAX; region.len()];
+    let mut pieces: Vec<(f64, Vec<usize>)> = Vec::new();
+    for start in (0..region.len()).filter(|&f| region[f]) {
+        if piece[start] != usize::MAX {
+            continue;
+        }
+        let id = pieces.len();
+        let (mut area, mut members, mut stack) = (0.0, Vec::new(), vec![start]);
+        piece[start] = id;
+        while let Some(f) = stack.pop() {
+            area += areas[f];
+            members.push(f);
+            for &(g, _) in &graph.neighbours[f] {
+                let g = g as usize;
+                if region[g] && piece[g] == usize::MAX {
+                    piece[g] = id;
+                    stack.push(g);
+                }
+            }
+        }
+        pieces.push((area, members));
+    }
+    let total: f64 = pieces.iter().map(|p| p.0).sum();
+    let (area, members) = pieces.into_iter().max_by(|a, b| a.0.total_cmp(&b.0))?;
+    (members.len() >= 3 && area >= PIECE_SHARE * total).then_some(members)
+}
+
+/// Per face of `faces`: the mean Fiedler value of its corners, on the sub-mesh they make.
+fn face_values(mesh: &TriMesh, faces: &[usize]) -> Result<Vec<f64>, SpectralError> {
+    let mut index = vec![u32::MAX; mesh.positions.len()];
+    let mut sub = TriMesh::default();
+    for &f in faces {
+        let face = mesh.faces[f].map(|v| {
+            if index[v as usize] == u32::MAX {
+                index[v as usize] = sub.positions.len() as u32;
+                sub.positions.push(mesh.positions[v as usize]);
+            }
+            index[v as usize]
+        });
+        sub.faces.push(face);
+    }
+    let phi = fiedler(&sub)?;
+    Ok(sub.faces.iter().map(|t| t.iter().map(|&v| phi[v as usize]).sum::<f64>() / 3.0).collect())
+}
+
+/// Per rank r: the length of the graph's edges between the region's faces of rank ≤ r and
+/// those of rank > r (`rank[f]` = `usize::MAX` outside the region).
+fn cut_lengths(graph: &FaceGraph, rank: &[usize], count: usize) -> Vec<f64> {
+    let mut step = vec![0.0; count + 1];
+    for e in &graph.edges {
+        let (a, b) = (rank[e.faces[0] as usize], rank[e.faces[1] as usize]);
+        if a != usize::MAX && b != usize::MAX && a != b {
+            step[a.min(b)] += e.length;
+            step[a.max(b)] -= e.length;
+        }
+    }
+    step.iter().scan(0.0, |sum, s| { *sum += s; Some(*sum) }).take(count).collect()
+}

@@ -1,0 +1,122 @@
+use super::neck_cut::neck_cut;
+use crate::segment::{argmax, Segmenter};
+use crate::spectral::SpectralError;
+use nalgebra::DMatrix;
+
+/// A template's label that is the neck between the two sides of the labels it joins, as a
+/// bridge joins two rims: small, and lying across the narrowest cut of itself and them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NeckPart {
+    pub label: u32,
+    /// The labels it borders.
+    pub joins: Vec<u32>,
+    /// Its share of the area of itself and `joins`.
+    pub share: f64,
+}
+
+/// A neck part holds at most this share of the region it joins (the PSB bridges: 0.01–0.05).
+const MAX_NECK_SHARE: f64 = 0.1;
+/// ... and at least this share of its area lies within twice its own share of the cut (a
+/// bridge drawn off-centre: PSB 41's, 0.77 within its share).
+const ACROSS_CUT: f64 = 0.8;
+
+/// The neck parts among `labels` (#F welded faces of `s`, labels < `classes`).
+pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Result<Vec<NeckPart>, SpectralError> {
+    let mut parts = Vec::new();
+    for label in 0..classes as u32 {
+        let joins = bordering(s, labels, label);
+        let region: Vec<bool> = labels.iter().map(|l| *l == label || joins.contains(l)).collect();
+        let area = |f: &dyn Fn(usize) -> bool| (0..labels.len()).filter(|&i| f(i)).map(|i| s.areas[i]).sum::<f64>();
+        let own = area(&|f| labels[f] == label);
+        let share = own / area(&|f| region[f]).max(f64::MIN_POSITIVE);
+        if joins.is_empty() || own <= 0.0 || share > MAX_NECK_SHARE {
+            continue;
+        }
+        let Some(cut) = neck_cut(&s.mesh.welded.mesh, &s.graph, &s.areas, &region)? else { continue };
+        let across: f64 = cut.faces.iter().zip(&cut.position)
+            .filter(|&(&f, &x)| labels[f] == label && (x - cut.at).abs() <= 2.0 * share)
+            .map(|(&f, _)| s.areas[f])
+            .sum();
+        if across >= ACROSS_CUT * own {
+            parts.push(NeckPart { label, joins, share });
+        }
+    }
+    Ok(parts)
+}
+
+/// The labels of faces across an edge from a face of `label`.
+fn bordering(s: &Segmenter, labels: &[u32], label: u32) -> Vec<u32> {
+    let mut joins = Vec::new();
+    for e in &s.graph.edges {
+        let [a, b] = e.faces.map(|f| labels[f as usize]);
+        for (x, y) in [(a, b), (b, a)] {
+            if x == label && y != label && !joins.contains(&y) {
+                joins.push(y);
+            }
+        }
+    }
+    joins.sort_unstable();
+    joins
+}
+
+/// One entry per label among several templates' neck parts: the joins of all, the mean share.
+pub fn merge_neck_parts(per_template: &[Vec<NeckPart>]) -> Vec<NeckPart> {
+    let mut merged: Vec<(NeckPart, Vec<f64>)> = Vec::new();
+    for part in per_template.iter().flatten() {
+        match merged.iter_mut().find(|(m, _)| m.label == part.label) {
+            Some((m, shares)) => {
+                shares.push(part.share);
+                m.joins.extend(part.joins.iter().filter(|&&j| !m.joins.contains(&j)).collect::<Vec<_>>());
+            }
+            None => merged.push((part.clone(), vec![part.share])),
+        }
+    }
+    merged.into_iter().map(|(mut m, shares)| { m.share = shares.iter().sum::<f64>() / shares.len() as f64; m.joins.sort_unstable(); m }).collect()
+}
+
+/// Moves each neck part of the carried label distribution `p` (#F×K over `target`'s welded
+/// faces) onto the target's own neck: the band of the part's share of area across the
+/// narrowest cut of the faces carried as the part or its joins. Point maps place a part of a
+/// few percent of the surface poorly (docs/transfer.md, "The bridge"); the neck itself is
+/// plain in the target's shape.
+pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) -> Result<(), SpectralError> {
+    for part in parts {
+        let labels = argmax(p);
+        let region: Vec<bool> = labels.iter().map(|l| *l == part.label || part.joins.contains(l)).collect();
+        let Some(cut) = neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)? else { continue };
+        // The band's core is the part's for sure; its rim is shared with the joins, so that
+        // the segmentation, not the template's proportions, draws the part's ends.
+        let reach: Vec<f64> = cut.position.iter().map(|&x| (x - cut.at).abs() / (part.share / 2.0)).collect();
+        let band: Vec<bool> = reach.iter().map(|&r| r <= 1.0).collect();
+        let fallback = largest_join(target, &labels, &cut.faces, &band, &part.joins);
+        for (&f, &r) in cut.faces.iter().zip(&reach) {
+            if r <= 1.0 || labels[f] == part.label {
+                give(p, f, part.label as usize, fallback as usize, if r <= CORE { 1.0 } else if r <= 1.0 { 0.5 } else { 0.0 });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Within this fraction of the band's half-width a face is the part's for sure.
+const CORE: f64 = 0.3;
+
+/// Sets face f's probability of `label` to `weight`, the rest in proportion to the other labels
+/// it had (all to `fallback` if it had none).
+fn give(p: &mut DMatrix<f64>, f: usize, label: usize, fallback: usize, weight: f64) {
+    let mut row = p.row_mut(f);
+    row[label] = 0.0;
+    let rest = row.sum();
+    if rest > 0.0 {
+        row.scale_mut((1.0 - weight) / rest);
+    } else {
+        row[fallback] = 1.0 - weight;
+    }
+    row[label] = weight;
+}
+
+/// The join label holding most area among the faces outside the band.
+fn largest_join(target: &Segmenter, labels: &[u32], faces: &[usize], band: &[bool], joins: &[u32]) -> u32 {
+    let area = |j: u32| faces.iter().zip(band).filter(|&(&f, &b)| !b && labels[f] == j).map(|(&f, _)| target.areas[f]).sum::<f64>();
+    joins.iter().copied().max_by(|&a, &b| area(a).total_cmp(&area(b))).unwrap_or(0)
+}
