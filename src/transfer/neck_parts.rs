@@ -99,7 +99,7 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
 }
 
 /// Within this fraction of the band's half-width a face is the part's for sure.
-const CORE: f64 = 0.3;
+const CORE: f64 = 0.75;
 
 /// Sets face f's probability of `label` to `weight`, the rest in proportion to the other labels
 /// it had (all to `fallback` if it had none).
