@@ -23,6 +23,8 @@ const state = {
   undo: [], redo: [], dirty: false,
   // Seeds a transfer carried: Segment uses them with the user's, which win near them.
   carried: new Map(),
+  // The labels that transfer gave (#F): a correction changes only the regions the user seeds.
+  transferred: null,
   // The open mesh's spectrum (a SpectrumJob), computed by a second worker after open.
   spectrum: null, awaitingSpectrum: false,
   // Counts requests that wait before reaching the worker, so that Cancel can drop them.
@@ -42,6 +44,7 @@ function persist() {
   if (!state.mesh) return;
   store.save(fingerprint(), {
     labels: state.labels, seeds: [...state.seeds], carried: [...state.carried],
+    transferred: state.transferred && [...state.transferred],
     result: state.result && [...state.result], uncertain: state.uncertain && [...state.uncertain],
   });
 }
@@ -154,6 +157,7 @@ function removeLabel(i) {
   const without = (seeds) => new Map([...seeds].filter(([, l]) => l !== i).map(([f, l]) => [f, l > i ? l - 1 : l]));
   state.seeds = without(state.seeds);
   state.carried = without(state.carried);
+  state.transferred = null;
   state.result = null;
   state.uncertain = null;
   renderPalette(); renderResult(); paint(); persist();
@@ -209,6 +213,7 @@ function startWorker() {
       state.labels = state.transferNames;
       state.seeds = new Map();
       state.carried = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
+      state.transferred = Uint32Array.from(data.labels);
       state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
       state.uncertain = data.confidence ? uncertainMask(data.confidence) : null;
@@ -256,6 +261,7 @@ async function show(mesh, source) {
   state.centroids = mesh.centroids();
   state.seeds = new Map();
   state.carried = new Map();
+  state.transferred = null;
   state.result = null;
   state.uncertain = null;
   state.undo = [];
@@ -270,6 +276,7 @@ async function show(mesh, source) {
     const fits = ([f, l]) => f < mesh.face_count() && l < saved.labels.length;
     state.seeds = new Map(saved.seeds.filter(fits));
     state.carried = new Map((saved.carried ?? []).filter(fits));
+    state.transferred = saved.transferred?.length === mesh.face_count() ? Uint32Array.from(saved.transferred) : null;
     state.result = saved.result && saved.result.length === mesh.face_count() ? Uint32Array.from(saved.result) : null;
     state.uncertain = state.result && saved.uncertain?.length === mesh.face_count() ? Uint8Array.from(saved.uncertain) : null;
     renderPalette();
@@ -322,6 +329,7 @@ function segment() {
   state.worker.postMessage({
     type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
     carriedFaces, carriedLabels: carriedFaces.map((f) => state.carried.get(f)),
+    transferred: state.transferred ? [...state.transferred] : [],
   });
 }
 
@@ -478,7 +486,7 @@ function wireControls() {
   $('#label-all').addEventListener('click', frames.labelAll);
   $('#export-all').addEventListener('click', frames.exportAll);
   $('#export-labels').addEventListener('click', exportLabels);
-  $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); paint(); persist(); });
+  $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); state.transferred = null; paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
   $('#save-template').addEventListener('click', saveTemplate);
   $('#add-label').addEventListener('click', addLabel);

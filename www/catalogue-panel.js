@@ -92,7 +92,7 @@ export async function labelAll() {
     labelled: async (i, data) => {
       labelled += 1;
       const carried = [...data.seedFaces].map((f, k) => [f, data.seedLabels[k]]);
-      await store.save(data.key, { labels: names, seeds: [], carried, result: [...data.labels], uncertain: [...data.uncertainFaces] });
+      await store.save(data.key, { labels: names, seeds: [], carried, transferred: [...data.labels], result: [...data.labels], uncertain: [...data.uncertainFaces] });
       updateFrame(i, { status: 'labelled', uncertain: data.uncertain, key: data.key });
       if (i === state.catalogue.current && state.mesh && fingerprint() === data.key) await selectFrame(i);
     },

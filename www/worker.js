@@ -3,7 +3,7 @@
 // Messages in: {type: 'open', names, contents} | {type: 'sample', resolution} (prepare a mesh) |
 // {type: 'spectrum', source} (the spectrum worker: prepare `source`, compute its spectrum, post
 // it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
-// carriedFaces, carriedLabels, classes, method, id} | {type: 'transfer', templates, classes} |
+// carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'transfer', templates, classes} |
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker).
 // Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, error.
@@ -89,7 +89,7 @@ function segment(data) {
   if (!prepared) throw new Error('the mesh is still being prepared');
   progress('labelling', 0.5);
   const u32 = (a) => Uint32Array.from(a ?? []);
-  const labels = prepared.segment(u32(data.faces), u32(data.labels), data.classes, data.method, u32(data.carriedFaces), u32(data.carriedLabels));
+  const labels = prepared.segment(u32(data.faces), u32(data.labels), data.classes, data.method, u32(data.carriedFaces), u32(data.carriedLabels), u32(data.transferred));
   postMessage({ type: 'labels', labels, id: data.id });
 }
 

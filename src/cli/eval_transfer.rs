@@ -109,10 +109,11 @@ fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: Transfer
     let mut clicks = Vec::new();
     // Rules that carry no seeds (`nearest` found none): a correction would segment from the clicks alone.
     let corrections = if got.seeds.is_empty() { 0 } else { corrections };
+    let transferred = got.labels.clone();
     for _ in 0..corrections {
         let Some(click) = simulate_correction(&s.graph, &s.areas, &got.labels, &target.truth) else { break };
         clicks.push(click);
-        got.labels = s.segment_corrected(&clicks, &got.seeds, classes, Method::Default).map_err(|e| format!("{}: {e}", target.id))?;
+        got.labels = s.segment_corrected(&clicks, &got.seeds, &transferred, classes, Method::Default).map_err(|e| format!("{}: {e}", target.id))?;
     }
     let areas = &target.segmenter.areas;
     let wrong_faces = (0..areas.len()).filter(|&f| got.labels[f] != target.truth[f]);

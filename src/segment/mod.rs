@@ -3,6 +3,7 @@
 
 mod argmax;
 mod border_band;
+mod changes_near_seeds;
 mod cleanup;
 mod crease_distance;
 mod error;
@@ -19,6 +20,7 @@ mod user_seeds_first;
 
 pub use argmax::argmax;
 pub use border_band::outside_border_band;
+pub use changes_near_seeds::changes_near_seeds;
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;

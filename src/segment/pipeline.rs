@@ -1,4 +1,4 @@
-use super::{argmax, core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
@@ -123,11 +123,17 @@ impl Segmenter {
 
     /// Labels (#F welded faces) for a transferred result the user corrected: `method` from the
     /// user's seeds and the `carried` ones, less the carried seeds a user seed of another label
-    /// overrules (`user_seeds_first`, within `USER_SEED_RADIUS` × √area).
-    pub fn segment_corrected(&self, user: &[(usize, u32)], carried: &[(usize, u32)], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
+    /// overrules (`user_seeds_first`, within `USER_SEED_RADIUS` × √area); of the `transferred`
+    /// labels (#F, or empty for none), only the regions the user's seeds touch change
+    /// (`changes_near_seeds`).
+    pub fn segment_corrected(&self, user: &[(usize, u32)], carried: &[(usize, u32)], transferred: &[u32], classes: usize, method: Method) -> Result<Vec<u32>, SegmentError> {
         let radius = USER_SEED_RADIUS * self.areas.iter().sum::<f64>().sqrt();
         let seeds = user_seeds_first(user, carried, &self.graph.centroids, radius);
-        self.segment(&seeds, classes, method)
+        let labels = self.segment(&seeds, classes, method)?;
+        if transferred.len() != labels.len() {
+            return Ok(labels);
+        }
+        Ok(changes_near_seeds(&self.graph, transferred, &labels, user))
     }
 
     /// Labels (#F welded faces) from `seeds` (welded face, label) over `classes` labels.

@@ -68,15 +68,17 @@ impl SegmentSession {
 
     /// Labels for every welded face from the user's seeds (`faces[i]` seeded with `labels[i]`)
     /// over `classes`, with seeds carried by a transfer (`carried_faces`, `carried_labels`;
-    /// empty if none), which give way near a user seed of another label.
-    pub fn segment(&self, faces: Vec<u32>, labels: Vec<u32>, classes: usize, method: &str, carried_faces: Vec<u32>, carried_labels: Vec<u32>) -> Result<Vec<u32>, JsError> {
+    /// empty if none), which give way near a user seed of another label; of the labels that
+    /// transfer gave (`transferred`, #F, or empty), only the regions the user's seeds touch change.
+    #[allow(clippy::too_many_arguments)]
+    pub fn segment(&self, faces: Vec<u32>, labels: Vec<u32>, classes: usize, method: &str, carried_faces: Vec<u32>, carried_labels: Vec<u32>, transferred: Vec<u32>) -> Result<Vec<u32>, JsError> {
         let method: Method = method.parse().map_err(js_error)?;
         let user = self.seeds(&faces, &labels, classes);
         let carried = self.seeds(&carried_faces, &carried_labels, classes);
         if carried.is_empty() {
             return self.segmenter.segment(&user, classes, method).map_err(js_error);
         }
-        self.segmenter.segment_corrected(&user, &carried, classes, method).map_err(js_error)
+        self.segmenter.segment_corrected(&user, &carried, &transferred, classes, method).map_err(js_error)
     }
 
     /// The mesh's counts, as `MeshHandle::summary` gives them.

@@ -73,7 +73,7 @@ fn clicks_where_a_transfer_is_wrong_correct_it() {
     let (mut labels, mut clicks) = (got.labels.clone(), Vec::new());
     for _ in 0..2 {
         clicks.push(simulate_correction(&c.graph, &c.areas, &labels, &truth).unwrap());
-        labels = c.segment_corrected(&clicks, &got.seeds, 2, Method::Default).unwrap();
+        labels = c.segment_corrected(&clicks, &got.seeds, &got.labels, 2, Method::Default).unwrap();
         accuracy.push(area_accuracy(&labels, &truth, &c.areas));
         assert!(clicks.iter().all(|&(f, l)| labels[f] == l), "a user's seed keeps its label");
     }
@@ -188,6 +188,15 @@ fn frames_in_many_pieces_transfer_lens_onto_lens_by_default() {
     assert!(auto_acc >= 0.93, "auto {auto_acc}");
     assert!(lens >= 0.95, "lens IoU {lens}");
     assert!(!auto.seeds.is_empty() && aligned_acc >= 0.9, "aligned {aligned_acc}, {} seeds for corrections", auto.seeds.len());
+    // Clicks where the copy is wrong: each one better, the copy kept where no click went.
+    let (mut labels, mut clicks, mut accuracy) = (auto.labels.clone(), Vec::new(), vec![auto_acc]);
+    for _ in 0..2 {
+        clicks.push(simulate_correction(&c.graph, &c.areas, &labels, &truth).unwrap());
+        labels = c.segment_corrected(&clicks, &auto.seeds, &auto.labels, 5, Method::Default).unwrap();
+        accuracy.push(area_accuracy(&labels, &truth, &c.areas));
+    }
+    eprintln!("then clicks: {accuracy:.4?}");
+    assert!(accuracy.windows(2).all(|w| w[1] > w[0]), "clicks: {accuracy:.4?}");
     // A template that marks no lens (an OFF file) is aligned and segmented from its seeds.
     let psb = Segmenter::new(crate::common::load("m.off", psb_off(41)), &Default::default());
     let labels = vec![0; psb.areas.len()];
