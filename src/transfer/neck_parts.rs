@@ -1,4 +1,4 @@
-use super::neck_cut::neck_cut;
+use super::neck_cut::{neck_cut, NeckCut};
 use crate::segment::{argmax, Segmenter};
 use crate::spectral::SpectralError;
 use nalgebra::DMatrix;
@@ -21,7 +21,7 @@ const MAX_NECK_SHARE: f64 = 0.1;
 const ACROSS_CUT: f64 = 0.8;
 
 /// The neck parts among `labels` (#F welded faces of `s`, labels < `classes`).
-pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Result<Vec<NeckPart>, SpectralError> {
+pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<NeckPart> {
     let mut parts = Vec::new();
     for label in 0..classes as u32 {
         let joins = bordering(s, labels, label);
@@ -32,7 +32,7 @@ pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Result<Vec<N
         if joins.is_empty() || own <= 0.0 || share > MAX_NECK_SHARE {
             continue;
         }
-        let Some(cut) = neck_cut(&s.mesh.welded.mesh, &s.graph, &s.areas, &region)? else { continue };
+        let Some(cut) = sweep(neck_cut(&s.mesh.welded.mesh, &s.graph, &s.areas, &region)) else { continue };
         let across: f64 = cut.faces.iter().zip(&cut.position)
             .filter(|&(&f, &x)| labels[f] == label && (x - cut.at).abs() <= 2.0 * share)
             .map(|(&f, _)| s.areas[f])
@@ -41,7 +41,7 @@ pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Result<Vec<N
             parts.push(NeckPart { label, joins, share });
         }
     }
-    Ok(parts)
+    parts
 }
 
 /// The labels of faces across an edge from a face of `label`.
@@ -79,11 +79,11 @@ pub fn merge_neck_parts(per_template: &[Vec<NeckPart>]) -> Vec<NeckPart> {
 /// narrowest cut of the faces carried as the part or its joins. Point maps place a part of a
 /// few percent of the surface poorly (docs/transfer.md, "The bridge"); the neck itself is
 /// plain in the target's shape.
-pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) -> Result<(), SpectralError> {
+pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) {
     for part in parts {
         let labels = argmax(p);
         let region: Vec<bool> = labels.iter().map(|l| *l == part.label || part.joins.contains(l)).collect();
-        let Some(cut) = neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)? else { continue };
+        let Some(cut) = sweep(neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)) else { continue };
         // The band's core is the part's for sure; its rim is shared with the joins, so that
         // the segmentation, not the template's proportions, draws the part's ends.
         let reach: Vec<f64> = cut.position.iter().map(|&x| (x - cut.at).abs() / (part.share / 2.0)).collect();
@@ -95,7 +95,12 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
             }
         }
     }
-    Ok(())
+}
+
+/// A cut, or none where the region has no neck or its Fiedler vector was not found: placing a
+/// neck refines a transfer and never stops one.
+fn sweep(cut: Result<Option<NeckCut>, SpectralError>) -> Option<NeckCut> {
+    cut.ok().flatten()
 }
 
 /// Within this fraction of the band's half-width a face is the part's for sure.

@@ -73,8 +73,8 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     }
     p /= templates.len() as f64;
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
-        let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect::<Result<_, _>>()?;
-        place_necks(target, &mut p, &merge_neck_parts(&parts))?;
+        let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
+        place_necks(target, &mut p, &merge_neck_parts(&parts));
     }
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {

@@ -2,7 +2,7 @@
 
 use lunette::generate::{generate_frame, icosphere, FrameParams};
 use lunette::mesh::{topology, TriMesh};
-use lunette::spectral::{cotmatrix, eigs, eigs_dense, massmatrix, Eigen, EigsOptions};
+use lunette::spectral::{cotmatrix, eigs, eigs_dense, fiedler, massmatrix, Eigen, EigsOptions};
 use nalgebra::DVector;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -68,6 +68,18 @@ fn lanczos_matches_a_dense_solve() {
         }
         check_pairs(mesh, &e);
     }
+}
+
+#[test]
+fn the_fiedler_vector_is_the_dense_solves_second() {
+    let mesh = generate_frame(&FrameParams { resolution: 36, ..Default::default() }).mesh;
+    let phi = fiedler(&mesh).unwrap();
+    let (values, vectors) = eigs_dense(&cotmatrix(&mesh), &massmatrix(&mesh));
+    assert!(values[2] - values[1] > 1e-3 * values[2], "λ1 is simple: {values:?}");
+    let mass = massmatrix(&mesh);
+    // M-normalised, so ±1 against the dense vector (sign is free).
+    let overlap: f64 = (0..mass.len()).map(|v| phi[v] * vectors[(v, 1)] * mass[v]).sum();
+    assert!((overlap.abs() - 1.0).abs() < 1e-6, "⟨φ, dense φ1⟩_M = {overlap}");
 }
 
 #[test]
