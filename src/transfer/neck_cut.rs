@@ -12,6 +12,10 @@ pub struct NeckCut {
     pub position: Vec<f64>,
     /// The share of the area on the first side of the cut.
     pub at: f64,
+    /// Per entry of `faces`: the length of the level set just after it.
+    pub length: Vec<f64>,
+    /// The entry the cut follows.
+    pub index: usize,
 }
 
 /// Each side of a neck holds at least this share of the region: a cut beside an end is no neck.
@@ -46,7 +50,46 @@ pub fn neck_cut(mesh: &TriMesh, graph: &FaceGraph, areas: &[f64], region: &[bool
     let best = (0..faces.len())
         .filter(|&r| side[r].min(1.0 - side[r]) >= SIDE_SHARE)
         .min_by(|&a, &b| price(cut[a], side[a], total).total_cmp(&price(cut[b], side[b], total)));
-    Ok(best.map(|r| NeckCut { faces, position, at: side[r] }))
+    Ok(best.map(|r| NeckCut { faces, position, at: side[r], length: cut, index: r }))
+}
+
+/// Level-set lengths are averaged over this share of the area either side, against the
+/// tessellation's noise.
+const SMOOTHING: f64 = 0.003;
+
+impl NeckCut {
+    /// The positions (lo, hi) between which the neck stays narrow: the level sets either side
+    /// of the cut no longer than `growth` × the cut's (averaged), and within `reach` of it.
+    pub fn narrow_span(&self, growth: f64, reach: f64) -> (f64, f64) {
+        let smooth = self.smoothed_lengths();
+        let limit = growth * smooth[self.index];
+        let inside = |i: usize| smooth[i] <= limit && (self.position[i] - self.at).abs() <= reach;
+        let (mut lo, mut hi) = (self.index, self.index);
+        while lo > 0 && inside(lo - 1) {
+            lo -= 1;
+        }
+        while hi + 1 < smooth.len() && inside(hi + 1) {
+            hi += 1;
+        }
+        (self.position[lo], self.position[hi])
+    }
+
+    /// `length` averaged over the entries within `SMOOTHING` of each.
+    fn smoothed_lengths(&self) -> Vec<f64> {
+        let sums: Vec<f64> = std::iter::once(0.0).chain(self.length.iter().scan(0.0, |s, l| { *s += l; Some(*s) })).collect();
+        let (mut lo, mut hi) = (0, 0);
+        (0..self.length.len())
+            .map(|i| {
+                while self.position[lo] < self.position[i] - SMOOTHING {
+                    lo += 1;
+                }
+                while hi < self.length.len() && self.position[hi] <= self.position[i] + SMOOTHING {
+                    hi += 1;
+                }
+                (sums[hi] - sums[lo]) / (hi - lo) as f64
+            })
+            .collect()
+    }
 }
 
 fn price(length: f64, side: f64, total: f64) -> f64 {

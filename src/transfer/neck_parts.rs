@@ -75,8 +75,9 @@ pub fn merge_neck_parts(per_template: &[Vec<NeckPart>]) -> Vec<NeckPart> {
 }
 
 /// Moves each neck part of the carried label distribution `p` (#F×K over `target`'s welded
-/// faces) onto the target's own neck: the band of the part's share of area across the
-/// narrowest cut of the faces carried as the part or its joins. Point maps place a part of a
+/// faces) onto the target's own neck: a band across the narrowest cut of the faces carried as
+/// the part or its joins, as far as the neck stays narrow (`NeckCut::narrow_span`), within
+/// three times the part's share of area and no less than half of it. Point maps place a part of a
 /// few percent of the surface poorly (docs/transfer.md, "The bridge"); the neck itself is
 /// plain in the target's shape.
 pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) {
@@ -84,9 +85,12 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
         let labels = argmax(p);
         let region: Vec<bool> = labels.iter().map(|l| *l == part.label || part.joins.contains(l)).collect();
         let Some(cut) = sweep(neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)) else { continue };
-        // The band's core is the part's for sure; its rim is shared with the joins, so that
-        // the segmentation, not the template's proportions, draws the part's ends.
-        let reach: Vec<f64> = cut.position.iter().map(|&x| (x - cut.at).abs() / (part.share / 2.0)).collect();
+        // The band runs while the target's neck stays narrow, within bounds set by the
+        // template's share. Its core is the part's for sure; its rim is shared with the joins,
+        // so that the segmentation draws the part's ends.
+        let (lo, hi) = cut.narrow_span(NECK_GROWTH, NECK_REACH * part.share / 2.0);
+        let (mid, half) = ((lo + hi) / 2.0, ((hi - lo) / 2.0).max(part.share / 4.0));
+        let reach: Vec<f64> = cut.position.iter().map(|&x| (x - mid).abs() / half).collect();
         let band: Vec<bool> = reach.iter().map(|&r| r <= 1.0).collect();
         let fallback = largest_join(target, &labels, &cut.faces, &band, &part.joins);
         for (&f, &r) in cut.faces.iter().zip(&reach) {
@@ -105,6 +109,10 @@ fn sweep(cut: Result<Option<NeckCut>, SpectralError>) -> Option<NeckCut> {
 
 /// Within this fraction of the band's half-width a face is the part's for sure.
 const CORE: f64 = 0.75;
+/// The neck's part reaches as far as its level sets stay this narrow relative to the cut ...
+const NECK_GROWTH: f64 = 1.4;
+/// ... and at most this many times the template's half-share from it.
+const NECK_REACH: f64 = 3.0;
 
 /// Sets face f's probability of `label` to `weight`, the rest in proportion to the other labels
 /// it had (all to `fallback` if it had none).
