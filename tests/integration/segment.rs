@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{crease_distance, face_graph, CreaseSteps, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, crease_distance, face_graph, label_unreached, CreaseSteps, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -277,4 +277,16 @@ fn min_cut_matches_brute_force() {
         let side = net.min_cut();
         assert!((cost(&|v| side[v]) - best).abs() < 1e-9, "{} vs {best}", cost(&|v| side[v]));
     }
+}
+
+#[test]
+fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piece() {
+    // Faces 0–1–2 in a row (the walk reached 0 and 2, not 1, which lies nearer to 2's centroid
+    // but is joined to 0 only), and face 3, a piece of its own beside face 2.
+    let centroids = vec![[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.5, 0.0, 0.0], [2.6, 1.0, 0.0]];
+    let neighbours = vec![vec![(1, 1.0)], vec![(0, 1.0)], vec![], vec![]];
+    let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
+    let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    assert_eq!(label_unreached(&mut p, &graph), 2);
+    assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
 }
