@@ -1,11 +1,11 @@
-use super::FaceGraph;
+use super::{label_regions, FaceGraph};
 
 /// Relabels every connected region of one label that holds no seed with the label it shares
 /// the longest border with (by edge weight), until none is left: a seeded user asked for
 /// exactly the parts they seeded. `labels`: #F, changed in place.
 pub fn merge_seedless_regions(graph: &FaceGraph, labels: &mut [u32], seeds: &[(usize, u32)]) {
     for _ in 0..8 {
-        let (region, count) = regions(graph, labels);
+        let (region, count) = label_regions(graph, labels);
         let mut has_seed = vec![false; count];
         for &(f, l) in seeds {
             if labels[f] == l {
@@ -38,29 +38,4 @@ pub fn merge_seedless_regions(graph: &FaceGraph, labels: &mut [u32], seeds: &[(u
             }
         }
     }
-}
-
-/// Connected regions of equal label: #F region ids and their count.
-fn regions(graph: &FaceGraph, labels: &[u32]) -> (Vec<u32>, usize) {
-    let mut region = vec![u32::MAX; labels.len()];
-    let mut count = 0u32;
-    let mut stack = Vec::new();
-    for start in 0..labels.len() {
-        if region[start] != u32::MAX {
-            continue;
-        }
-        region[start] = count;
-        stack.push(start);
-        while let Some(f) = stack.pop() {
-            for &(g, _) in &graph.neighbours[f] {
-                let g = g as usize;
-                if region[g] == u32::MAX && labels[g] == labels[f] {
-                    region[g] = count;
-                    stack.push(g);
-                }
-            }
-        }
-        count += 1;
-    }
-    (region, count as usize)
 }

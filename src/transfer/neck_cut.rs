@@ -1,5 +1,5 @@
 use crate::mesh::TriMesh;
-use crate::segment::FaceGraph;
+use crate::segment::{label_regions, FaceGraph};
 use crate::spectral::{fiedler, SpectralError};
 
 /// A region of faces ordered along its Fiedler vector, and where that order crosses the
@@ -98,31 +98,15 @@ fn price(length: f64, side: f64, total: f64) -> f64 {
 
 /// The faces of the region's largest connected piece, if it holds `PIECE_SHARE` of its area.
 fn largest_piece(graph: &FaceGraph, areas: &[f64], region: &[bool]) -> Option<Vec<usize>> {
-    let mut piece = vec![usize::MAX; region.len()];
-    let mut pieces: Vec<(f64, Vec<usize>)> = Vec::new();
-    for start in (0..region.len()).filter(|&f| region[f]) {
-        if piece[start] != usize::MAX {
-            continue;
-        }
-        let id = pieces.len();
-        let (mut area, mut members, mut stack) = (0.0, Vec::new(), vec![start]);
-        piece[start] = id;
-        while let Some(f) = stack.pop() {
-            area += areas[f];
-            members.push(f);
-            for &(g, _) in &graph.neighbours[f] {
-                let g = g as usize;
-                if region[g] && piece[g] == usize::MAX {
-                    piece[g] = id;
-                    stack.push(g);
-                }
-            }
-        }
-        pieces.push((area, members));
+    let inside: Vec<u32> = region.iter().map(|&r| r as u32).collect();
+    let (piece, count) = label_regions(graph, &inside);
+    let mut area = vec![0.0; count];
+    for f in (0..region.len()).filter(|&f| region[f]) {
+        area[piece[f] as usize] += areas[f];
     }
-    let total: f64 = pieces.iter().map(|p| p.0).sum();
-    let (area, members) = pieces.into_iter().max_by(|a, b| a.0.total_cmp(&b.0))?;
-    (members.len() >= 3 && area >= PIECE_SHARE * total).then_some(members)
+    let largest = (0..count).max_by(|&a, &b| area[a].total_cmp(&area[b]))?;
+    let members: Vec<usize> = (0..region.len()).filter(|&f| region[f] && piece[f] as usize == largest).collect();
+    (members.len() >= 3 && area[largest] >= PIECE_SHARE * area.iter().sum::<f64>()).then_some(members)
 }
 
 /// Per face of `faces`: the mean Fiedler value of its corners, on the sub-mesh they make.

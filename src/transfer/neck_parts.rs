@@ -23,8 +23,8 @@ const ACROSS_CUT: f64 = 0.8;
 /// The neck parts among `labels` (#F welded faces of `s`, labels < `classes`).
 pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<NeckPart> {
     let mut parts = Vec::new();
-    for label in 0..classes as u32 {
-        let joins = bordering(s, labels, label);
+    let borders = label_borders(s, labels, classes);
+    for (label, joins) in (0..classes as u32).zip(borders) {
         let region: Vec<bool> = labels.iter().map(|l| *l == label || joins.contains(l)).collect();
         let area = |f: &dyn Fn(usize) -> bool| (0..labels.len()).filter(|&i| f(i)).map(|i| s.areas[i]).sum::<f64>();
         let own = area(&|f| labels[f] == label);
@@ -44,19 +44,21 @@ pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<NeckPart
     parts
 }
 
-/// The labels of faces across an edge from a face of `label`.
-fn bordering(s: &Segmenter, labels: &[u32], label: u32) -> Vec<u32> {
-    let mut joins = Vec::new();
+/// Per label < `classes`: the labels of the faces across an edge from its faces, ascending.
+fn label_borders(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<Vec<u32>> {
+    let mut borders = vec![Vec::new(); classes];
     for e in &s.graph.edges {
         let [a, b] = e.faces.map(|f| labels[f as usize]);
-        for (x, y) in [(a, b), (b, a)] {
-            if x == label && y != label && !joins.contains(&y) {
-                joins.push(y);
-            }
+        if a != b && a.max(b) < classes as u32 {
+            borders[a as usize].push(b);
+            borders[b as usize].push(a);
         }
     }
-    joins.sort_unstable();
-    joins
+    for joins in &mut borders {
+        joins.sort_unstable();
+        joins.dedup();
+    }
+    borders
 }
 
 /// One entry per label among several templates' neck parts: the joins of all, the mean share.
