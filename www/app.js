@@ -329,7 +329,7 @@ function segment() {
   state.worker.postMessage({
     type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
     carriedFaces, carriedLabels: carriedFaces.map((f) => state.carried.get(f)),
-    transferred: state.transferred ? [...state.transferred] : [],
+    transferred: state.transferred ?? [],
   });
 }
 
