@@ -6,6 +6,7 @@ mod carried_seeds;
 mod carry_seeds;
 mod neck_cut;
 mod neck_parts;
+mod stray_regions;
 mod transfer_confidence;
 mod transfer_labels;
 
@@ -14,5 +15,6 @@ pub use carried_seeds::carried_seeds;
 pub use carry_seeds::{transfer_seeds, TransferRule};
 pub use neck_cut::{neck_cut, NeckCut};
 pub use neck_parts::{merge_neck_parts, neck_parts, place_necks, NeckPart};
+pub use stray_regions::{merge_stray_regions, one_region_labels};
 pub use transfer_confidence::transfer_confidence;
 pub use transfer_labels::{transfer_labels, Template, TransferTimings, Transferred};

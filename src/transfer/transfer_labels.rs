@@ -1,4 +1,4 @@
-use super::{align, carried_seeds, merge_neck_parts, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -88,14 +88,30 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             (labels, seeds)
         }
         TransferRule::Fmap | TransferRule::Aligned | TransferRule::Auto => {
-            let seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
-            (target.segment(&seeds, classes, Method::Default)?, seeds)
+            let mut seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &p, SEEDS_PER_LABEL);
+            let mut labels = target.segment(&seeds, classes, Method::Default)?;
+            if merge_stray_regions(&target.graph, &target.areas, &mut labels, &one_region_everywhere(templates, classes)) {
+                // A carried seed left on a stray would bring it back at a correction.
+                seeds.retain(|&(f, l)| labels[f] == l);
+            }
+            (labels, seeds)
         }
     };
     let segment = start.elapsed().as_secs_f64() - carry;
     let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &p, &labels);
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })
+}
+
+/// Per label: whether every template has it as one connected region.
+fn one_region_everywhere(templates: &[Template], classes: usize) -> Vec<bool> {
+    let mut all = vec![true; classes];
+    for t in templates {
+        for (a, one) in all.iter_mut().zip(one_region_labels(t.segmenter, t.labels, classes)) {
+            *a &= one;
+        }
+    }
+    all
 }
 
 /// A frame is one piece for the spectrum when its largest connected piece holds this share of

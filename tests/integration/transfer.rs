@@ -6,8 +6,8 @@ use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction};
-use lunette::segment::{argmax, user_seeds_first, Method, Segmenter};
-use lunette::transfer::{neck_parts, place_necks, transfer_labels, Template, TransferRule};
+use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
+use lunette::transfer::{merge_stray_regions, neck_parts, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -113,6 +113,27 @@ fn front_and_temples_keep_their_meaning_on_other_frames() {
     let low_share: f64 = (0..truth.len()).filter(|&f| one.confidence[f] < 0.5).map(|f| c.areas[f]).sum::<f64>() / total;
     assert!(low_wrong > 3.0 * low_share, "errors below 0.5: {low_wrong:.3}, surface below 0.5: {low_share:.3}");
     assert!(one.confidence.iter().all(|c| (0.0..=1.0).contains(c)));
+}
+
+#[test]
+fn patches_of_front_on_longer_temples_are_merged_into_them() {
+    // 45's temples are short, 46's long: the maps put patches of front on 46's.
+    let (a, la) = psb_semantic(45, shared!("psb-glasses/semantic/45.lab"));
+    let (c, truth) = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Fmap).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("45 → 46: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "45 → 46: {accuracy:.4}");
+    assert!(got.seeds.iter().all(|&(f, l)| got.labels[f] == l), "no carried seed left on a merged patch");
+    // Faces in a row: front 0–5, temple 6–7, a patch of front 8, temple 9. The front is one
+    // region in the template, the temples two: the patch joins its temple, the temples stay.
+    let centroids = (0..10).map(|i| [i as f64, 0.0, 0.0]).collect();
+    let neighbours = (0..10).map(|i: u32| [i.checked_sub(1), (i < 9).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
+    let edges = (0..9).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
+    let graph = FaceGraph { neighbours, edges, centroids };
+    let mut labels = vec![0, 0, 0, 0, 0, 0, 1, 1, 0, 1];
+    assert!(merge_stray_regions(&graph, &[1.0; 10], &mut labels, &[true, false]));
+    assert_eq!(labels, vec![0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
 }
 
 #[test]

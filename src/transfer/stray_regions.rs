@@ -1,0 +1,76 @@
+use crate::segment::{label_regions, FaceGraph, Segmenter};
+
+/// A region below this share of a template's surface is speckle, not a part of it.
+const SPECKLE_SHARE: f64 = 0.002;
+/// On the target, a region of a one-region label this much smaller than the label's largest
+/// region is a stray (0.25 and 0.5 measured alike, docs/transfer.md, "Stray regions").
+const STRAY_SHARE: f64 = 0.25;
+
+/// Per label < `classes`: whether it is one connected region (speckle aside) in this template
+/// (`s`, #F `labels`).
+pub fn one_region_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
+    let (region, count) = label_regions(&s.graph, labels);
+    let mut area = vec![0.0; count];
+    let mut label = vec![0u32; count];
+    for (f, &r) in region.iter().enumerate() {
+        area[r as usize] += s.areas[f];
+        label[r as usize] = labels[f];
+    }
+    let total: f64 = area.iter().sum();
+    let mut regions = vec![0; classes];
+    for r in (0..count).filter(|&r| area[r] >= SPECKLE_SHARE * total) {
+        if let Some(n) = regions.get_mut(label[r] as usize) {
+            *n += 1;
+        }
+    }
+    regions.iter().map(|&n| n == 1).collect()
+}
+
+/// Relabels the strays of every label `one_region` marks (#F `labels`, `areas` of `graph`'s
+/// faces, changed in place): its regions far smaller than its largest, which a map left on
+/// another part (a patch of front on a longer temple), take the label they share the longest
+/// border with. Returns whether any face changed.
+pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) -> bool {
+    let (region, count) = label_regions(graph, labels);
+    let mut area = vec![0.0; count];
+    let mut label = vec![0u32; count];
+    for (f, &r) in region.iter().enumerate() {
+        area[r as usize] += areas[f];
+        label[r as usize] = labels[f];
+    }
+    let mut largest = vec![0.0f64; one_region.len()];
+    for r in 0..count {
+        if let Some(a) = largest.get_mut(label[r] as usize) {
+            *a = a.max(area[r]);
+        }
+    }
+    let stray = |r: usize| {
+        let l = label[r] as usize;
+        one_region.get(l) == Some(&true) && area[r] < largest[l] && area[r] <= STRAY_SHARE * largest[l]
+    };
+    let mut border: Vec<Vec<(u32, f64)>> = vec![Vec::new(); count];
+    for e in &graph.edges {
+        let [a, b] = e.faces.map(|f| region[f as usize] as usize);
+        if a != b {
+            add(&mut border[a], label[b], e.length);
+            add(&mut border[b], label[a], e.length);
+        }
+    }
+    let new_label: Vec<u32> = (0..count)
+        .map(|r| if stray(r) { border[r].iter().max_by(|x, y| x.1.total_cmp(&y.1)).map_or(label[r], |b| b.0) } else { label[r] })
+        .collect();
+    let mut changed = false;
+    for (f, l) in labels.iter_mut().enumerate() {
+        let new = new_label[region[f] as usize];
+        changed |= new != *l;
+        *l = new;
+    }
+    changed
+}
+
+fn add(border: &mut Vec<(u32, f64)>, label: u32, length: f64) {
+    match border.iter_mut().find(|b| b.0 == label) {
+        Some(b) => b.1 += length,
+        None => border.push((label, length)),
+    }
+}
