@@ -10,12 +10,7 @@ const STRAY_SHARE: f64 = 0.25;
 /// (`s`, #F `labels`).
 pub fn one_region_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
     let (region, count) = label_regions(&s.graph, labels);
-    let mut area = vec![0.0; count];
-    let mut label = vec![0u32; count];
-    for (f, &r) in region.iter().enumerate() {
-        area[r as usize] += s.areas[f];
-        label[r as usize] = labels[f];
-    }
+    let (area, label) = region_areas(&region, count, labels, &s.areas);
     let total: f64 = area.iter().sum();
     let mut regions = vec![0; classes];
     for r in (0..count).filter(|&r| area[r] >= SPECKLE_SHARE * total) {
@@ -32,12 +27,7 @@ pub fn one_region_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<b
 /// border with. Returns whether any face changed.
 pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) -> bool {
     let (region, count) = label_regions(graph, labels);
-    let mut area = vec![0.0; count];
-    let mut label = vec![0u32; count];
-    for (f, &r) in region.iter().enumerate() {
-        area[r as usize] += areas[f];
-        label[r as usize] = labels[f];
-    }
+    let (area, label) = region_areas(&region, count, labels, areas);
     let mut largest = vec![0.0f64; one_region.len()];
     for r in 0..count {
         if let Some(a) = largest.get_mut(label[r] as usize) {
@@ -66,6 +56,17 @@ pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32],
         *l = new;
     }
     changed
+}
+
+/// Each of `count` regions' area and label, from #F `region` ids, `labels` and `areas`.
+fn region_areas(region: &[u32], count: usize, labels: &[u32], areas: &[f64]) -> (Vec<f64>, Vec<u32>) {
+    let mut area = vec![0.0; count];
+    let mut label = vec![0u32; count];
+    for (f, &r) in region.iter().enumerate() {
+        area[r as usize] += areas[f];
+        label[r as usize] = labels[f];
+    }
+    (area, label)
 }
 
 fn add(border: &mut Vec<(u32, f64)>, label: u32, length: f64) {
