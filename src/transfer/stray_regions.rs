@@ -1,4 +1,4 @@
-use crate::segment::{label_regions, FaceGraph, Segmenter};
+use crate::segment::{label_regions, merge_seedless_regions, FaceGraph, Segmenter};
 
 /// A region below this share of a template's surface is speckle, not a part of it.
 const SPECKLE_SHARE: f64 = 0.002;
@@ -23,8 +23,9 @@ pub fn one_region_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<b
 
 /// Relabels the strays of every label `one_region` marks (#F `labels`, `areas` of `graph`'s
 /// faces, changed in place): its regions far smaller than its largest, which a map left on
-/// another part (a patch of front on a longer temple), take the label they share the longest
-/// border with. Returns whether any face changed.
+/// another part (a patch of front on a longer temple), take the label they border most, as a
+/// seedless region does when segmenting (`merge_seedless_regions`). Returns whether any face
+/// changed.
 pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) -> bool {
     let (region, count) = label_regions(graph, labels);
     let (area, label) = region_areas(&region, count, labels, areas);
@@ -38,24 +39,18 @@ pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32],
         let l = label[r] as usize;
         one_region.get(l) == Some(&true) && area[r] < largest[l] && area[r] <= STRAY_SHARE * largest[l]
     };
-    let mut border: Vec<Vec<(u32, f64)>> = vec![Vec::new(); count];
-    for e in &graph.edges {
-        let [a, b] = e.faces.map(|f| region[f as usize] as usize);
-        if a != b {
-            add(&mut border[a], label[b], e.length);
-            add(&mut border[b], label[a], e.length);
+    // Every other region anchors its label; the strays are then seedless regions to merge.
+    let mut anchors = Vec::new();
+    let mut seen = vec![false; count];
+    for (f, &r) in region.iter().enumerate() {
+        let r = r as usize;
+        if !stray(r) && !std::mem::replace(&mut seen[r], true) {
+            anchors.push((f, label[r]));
         }
     }
-    let new_label: Vec<u32> = (0..count)
-        .map(|r| if stray(r) { border[r].iter().max_by(|x, y| x.1.total_cmp(&y.1)).map_or(label[r], |b| b.0) } else { label[r] })
-        .collect();
-    let mut changed = false;
-    for (f, l) in labels.iter_mut().enumerate() {
-        let new = new_label[region[f] as usize];
-        changed |= new != *l;
-        *l = new;
-    }
-    changed
+    let before = labels.to_vec();
+    merge_seedless_regions(graph, labels, &anchors);
+    labels != before.as_slice()
 }
 
 /// Each of `count` regions' area and label, from #F `region` ids, `labels` and `areas`.
@@ -67,11 +62,4 @@ fn region_areas(region: &[u32], count: usize, labels: &[u32], areas: &[f64]) -> 
         label[r as usize] = labels[f];
     }
     (area, label)
-}
-
-fn add(border: &mut Vec<(u32, f64)>, label: u32, length: f64) {
-    match border.iter_mut().find(|b| b.0 == label) {
-        Some(b) => b.1 += length,
-        None => border.push((label, length)),
-    }
 }

@@ -195,4 +195,3 @@ fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &
 fn see_through(mesh: &LoadedMesh) -> Vec<bool> {
     see_through_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize))
 }
-
