@@ -50,7 +50,40 @@ pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32],
     }
     let before = labels.to_vec();
     merge_seedless_regions(graph, labels, &anchors);
+    mend_split_labels(graph, areas, labels, one_region);
     labels != before.as_slice()
+}
+
+/// Relabels each small region of a label of several regions that splits a one-region label in
+/// two: a patch of temple the maps left across the bridge cuts the front, which no template
+/// has in pieces, while a true temple borders the front at one place only.
+fn mend_split_labels(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) {
+    let (region, count) = label_regions(graph, labels);
+    let (area, label) = region_areas(&region, count, labels, areas);
+    let mut touches: Vec<std::collections::BTreeSet<u32>> = vec![Default::default(); count];
+    for (f, ns) in graph.neighbours.iter().enumerate() {
+        for &(g, _) in ns {
+            let (r, q) = (region[f] as usize, region[g as usize]);
+            if one_region.get(label[q as usize] as usize) == Some(&true) && label[r] != label[q as usize] {
+                touches[r].insert(q);
+            }
+        }
+    }
+    let mut relabel = vec![None; count];
+    for r in (0..count).filter(|&r| one_region.get(label[r] as usize) != Some(&true)) {
+        for l in 0..one_region.len() as u32 {
+            let split: Vec<u32> = touches[r].iter().copied().filter(|&q| label[q as usize] == l).collect();
+            let whole: f64 = split.iter().map(|&q| area[q as usize]).sum();
+            if split.len() >= 2 && area[r] <= STRAY_SHARE * whole {
+                relabel[r] = Some(l);
+            }
+        }
+    }
+    for (f, &r) in region.iter().enumerate() {
+        if let Some(l) = relabel[r as usize] {
+            labels[f] = l;
+        }
+    }
 }
 
 /// Each of `count` regions' area and label, from #F `region` ids, `labels` and `areas`.

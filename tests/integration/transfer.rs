@@ -127,13 +127,32 @@ fn patches_of_front_on_longer_temples_are_merged_into_them() {
     assert!(got.seeds.iter().all(|&(f, l)| got.labels[f] == l), "no carried seed left on a merged patch");
     // Faces in a row: front 0–5, temple 6–7, a patch of front 8, temple 9. The front is one
     // region in the template, the temples two: the patch joins its temple, the temples stay.
-    let centroids = (0..10).map(|i| [i as f64, 0.0, 0.0]).collect();
-    let neighbours = (0..10).map(|i: u32| [i.checked_sub(1), (i < 9).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
-    let edges = (0..9).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
-    let graph = FaceGraph { neighbours, edges, centroids };
+    let graph = row_graph(10);
     let mut labels = vec![0, 0, 0, 0, 0, 0, 1, 1, 0, 1];
     assert!(merge_stray_regions(&graph, &[1.0; 10], &mut labels, &[true, false]));
     assert_eq!(labels, vec![0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
+}
+
+/// Faces in a row, each of area 1, each joined to the next.
+fn row_graph(count: u32) -> FaceGraph {
+    let centroids = (0..count).map(|i| [i as f64, 0.0, 0.0]).collect();
+    let neighbours = (0..count).map(|i: u32| [i.checked_sub(1), (i + 1 < count).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
+    let edges = (0..count - 1).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
+    FaceGraph { neighbours, edges, centroids }
+}
+
+#[test]
+fn a_patch_of_temple_that_cuts_the_front_in_two_joins_it() {
+    // Temple 0, front 1–3, a patch of temple 4 (46 → 45 puts one on the bridge), front 5–7,
+    // temple 8–9: the front is one region in every template, so the patch joins it; the
+    // temples, each bordering the front once, stay.
+    let graph = row_graph(10);
+    let mut labels = vec![1, 0, 0, 0, 1, 0, 0, 0, 1, 1];
+    assert!(merge_stray_regions(&graph, &[1.0; 10], &mut labels, &[true, false]));
+    assert_eq!(labels, vec![1, 0, 0, 0, 0, 0, 0, 0, 1, 1]);
+    // A part as large as the halves it lies between is no patch.
+    let mut labels = vec![0, 0, 1, 1, 1, 0, 0, 0];
+    assert!(!merge_stray_regions(&row_graph(8), &[1.0; 8], &mut labels, &[true, false]));
 }
 
 #[test]
