@@ -19,6 +19,11 @@ impl PointIndex {
         self.tree.nearest_neighbor(p).map_or(0, |n| n.data)
     }
 
+    /// Whether some point lies within `radius` of `p`.
+    pub fn any_within(&self, p: [f64; 3], radius: f64) -> bool {
+        self.tree.locate_within_distance(p, radius * radius).next().is_some()
+    }
+
     /// The indices of the `k` points nearest to `p`, nearest first.
     pub fn nearest_k(&self, p: [f64; 3], k: usize) -> Vec<usize> {
         self.tree.nearest_neighbor_iter(p).take(k).map(|n| n.data).collect()

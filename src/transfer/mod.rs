@@ -2,6 +2,7 @@
 //! or after a rigid alignment; the carried seeds and each face's confidence.
 
 mod align;
+mod arm_parts;
 mod carried_seeds;
 mod carry_seeds;
 mod neck_cut;
@@ -11,6 +12,7 @@ mod transfer_confidence;
 mod transfer_labels;
 
 pub use align::{align, Similarity};
+pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
 pub use carried_seeds::carried_seeds;
 pub use carry_seeds::{transfer_seeds, TransferRule};
 pub use neck_cut::{neck_cut, NeckCut};

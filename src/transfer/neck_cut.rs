@@ -61,7 +61,7 @@ impl NeckCut {
     /// The positions (lo, hi) between which the neck stays narrow: the level sets either side
     /// of the cut no longer than `growth` × the cut's (averaged), and within `reach` of it.
     pub fn narrow_span(&self, growth: f64, reach: f64) -> (f64, f64) {
-        let smooth = self.smoothed_lengths();
+        let smooth = self.smoothed_lengths(SMOOTHING);
         let limit = growth * smooth[self.index];
         let inside = |i: usize| smooth[i] <= limit && (self.position[i] - self.at).abs() <= reach;
         let (mut lo, mut hi) = (self.index, self.index);
@@ -74,16 +74,16 @@ impl NeckCut {
         (self.position[lo], self.position[hi])
     }
 
-    /// `length` averaged over the entries within `SMOOTHING` of each.
-    fn smoothed_lengths(&self) -> Vec<f64> {
+    /// `length` averaged over the entries within `share` of the area of each.
+    pub fn smoothed_lengths(&self, share: f64) -> Vec<f64> {
         let sums: Vec<f64> = std::iter::once(0.0).chain(self.length.iter().scan(0.0, |s, l| { *s += l; Some(*s) })).collect();
         let (mut lo, mut hi) = (0, 0);
         (0..self.length.len())
             .map(|i| {
-                while self.position[lo] < self.position[i] - SMOOTHING {
+                while self.position[lo] < self.position[i] - share {
                     lo += 1;
                 }
-                while hi < self.length.len() && self.position[hi] <= self.position[i] + SMOOTHING {
+                while hi < self.length.len() && self.position[hi] <= self.position[i] + share {
                     hi += 1;
                 }
                 (sums[hi] - sums[lo]) / (hi - lo) as f64

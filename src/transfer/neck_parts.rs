@@ -118,7 +118,7 @@ const NECK_REACH: f64 = 3.0;
 
 /// Sets face f's probability of `label` to `weight`, the rest in proportion to the other labels
 /// it had (all to `fallback` if it had none).
-fn give(p: &mut DMatrix<f64>, f: usize, label: usize, fallback: usize, weight: f64) {
+pub(super) fn give(p: &mut DMatrix<f64>, f: usize, label: usize, fallback: usize, weight: f64) {
     let mut row = p.row_mut(f);
     row[label] = 0.0;
     let rest = row.sum();

@@ -1,4 +1,4 @@
-use super::{align, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, arm_parts, merge_arm_parts, place_arms, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -73,6 +73,8 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     }
     p /= templates.len() as f64;
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
+        let arms: Vec<_> = templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect();
+        place_arms(target, &mut p, &merge_arm_parts(&arms));
         let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
         place_necks(target, &mut p, &merge_neck_parts(&parts));
     }

@@ -7,7 +7,7 @@ use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction};
 use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
-use lunette::transfer::{merge_stray_regions, neck_parts, place_necks, transfer_labels, Template, TransferRule};
+use lunette::transfer::{arm_parts, merge_stray_regions, neck_parts, ArmPart, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -153,6 +153,22 @@ fn a_patch_of_temple_that_cuts_the_front_in_two_joins_it() {
     // A part as large as the halves it lies between is no patch.
     let mut labels = vec![0, 0, 1, 1, 1, 0, 0, 0];
     assert!(!merge_stray_regions(&row_graph(8), &[1.0; 8], &mut labels, &[true, false]));
+}
+
+#[test]
+fn a_temple_ends_where_the_targets_arm_widens() {
+    let (a, la) = psb_semantic(43, shared!("psb-glasses/semantic/43.lab"));
+    assert_eq!(arm_parts(&a, &la, 2), vec![ArmPart { label: 1, joins: vec![0] }], "the temples are 43's arms, the front is none");
+    let per_input: Vec<u32> = String::from_utf8_lossy(shared!("psb-glasses/semantic3/43.lab")).split_whitespace().map(|t| t.parse().unwrap()).collect();
+    let three: Vec<u32> = a.mesh.welded.input_face.iter().map(|&f| per_input[f as usize]).collect();
+    let arms: Vec<u32> = arm_parts(&a, &three, 3).iter().map(|p| p.label).collect();
+    assert_eq!(arms, vec![0], "of temple, rim and bridge, the temple alone is an arm");
+    // The maps carry 49's front onto the start of its temples (0.9455 without).
+    let (c, truth) = psb_semantic(49, shared!("psb-glasses/semantic/49.lab"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Fmap).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("43 → 49: {accuracy:.4}");
+    assert!(accuracy >= 0.98, "43 → 49: {accuracy:.4}");
 }
 
 #[test]
