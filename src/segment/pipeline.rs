@@ -133,7 +133,7 @@ impl Segmenter {
         if transferred.len() != labels.len() {
             return Ok(labels);
         }
-        Ok(changes_near_seeds(&self.graph, transferred, &labels, user))
+        Ok(changes_near_seeds(&self.graph, self.surface_steps(), transferred, &labels, user))
     }
 
     /// Labels (#F welded faces) from `seeds` (welded face, label) over `classes` labels.

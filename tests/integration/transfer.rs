@@ -83,6 +83,25 @@ fn clicks_where_a_transfer_is_wrong_correct_it() {
 }
 
 #[test]
+fn a_click_on_any_wrong_face_makes_the_transfer_no_worse() {
+    // 48 from 41 and 42: a few slivers wrong at the temples' ends; a click on one, anywhere in
+    // it, must not move the border past the truth (it did on 15 of 25 faces).
+    let (a, la) = psb_semantic(41, shared!("psb-glasses/semantic/41.lab"));
+    let (b, lb) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    let (c, truth) = psb_semantic(48, shared!("psb-glasses/semantic/48.lab"));
+    let templates = [Template { segmenter: &a, labels: &la }, Template { segmenter: &b, labels: &lb }];
+    let got = transfer_labels(&templates, 2, &c, TransferRule::Fmap).unwrap();
+    let before = area_accuracy(&got.labels, &truth, &c.areas);
+    let wrong: Vec<usize> = (0..truth.len()).filter(|&f| got.labels[f] != truth[f]).collect();
+    let after: Vec<f64> = wrong.iter().step_by(5).map(|&f| {
+        let labels = c.segment_corrected(&[(f, truth[f])], &got.seeds, &got.labels, 2, Method::Default).unwrap();
+        area_accuracy(&labels, &truth, &c.areas)
+    }).collect();
+    eprintln!("48 from 41 and 42: {before:.4}, after one click on a wrong face: {after:.4?}");
+    assert!(!after.is_empty() && after.iter().all(|&x| x >= before - 1e-9), "{before:.4} → {after:.4?}");
+}
+
+#[test]
 fn a_users_seed_overrules_the_carried_seeds_near_it() {
     let centroids: Vec<[f64; 3]> = (0..10).map(|i| [i as f64, 0.0, 0.0]).collect();
     let carried = [(1, 0), (2, 1), (3, 0), (8, 0)];
