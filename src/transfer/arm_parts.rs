@@ -1,5 +1,5 @@
 use super::neck_cut::{neck_cut, NeckCut};
-use super::neck_parts::give;
+use super::neck_parts::{give, label_borders};
 use crate::mesh::{BoundingBox, PointIndex};
 use crate::segment::{argmax, label_regions, Segmenter};
 use nalgebra::DMatrix;
@@ -20,7 +20,7 @@ const MIN_ARM_SHARE: f64 = 0.01;
 const JOIN_REACH: f64 = 0.15;
 /// An arm's joins are at least this many times wider (median level-set lengths).
 const WIDER: f64 = 2.0;
-/// At most this share of an arm's joins lies past its middle.
+/// At most this share of an arm's faces on its joins' border lies past its middle.
 const ONE_END: f64 = 0.1;
 /// Level-set lengths are averaged over this share of the sweep's area (the PSB temples' lengths
 /// ripple with the tessellation).
@@ -29,8 +29,8 @@ const SMOOTHING: f64 = 0.01;
 /// The arm parts among `labels` (#F welded faces of `s`, labels < `classes`).
 pub fn arm_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<ArmPart> {
     (0..classes as u32)
-        .filter_map(|label| {
-            let joins = borders_of(s, labels, label);
+        .zip(label_borders(s, labels, classes))
+        .filter_map(|(label, joins)| {
             let sweeps: Vec<_> = arm_regions(s, labels, label).iter().map(|r| arm_sweep(s, labels, r, &joins)).collect();
             let arm = !joins.is_empty() && !sweeps.is_empty() && sweeps.iter().all(|w| w.as_ref().is_some_and(ArmSweep::is_arm));
             arm.then_some(ArmPart { label, joins })
@@ -142,7 +142,23 @@ impl ArmSweep {
 
 /// The sweep of `region` (#F) with the faces of `joins` within `JOIN_REACH` of its border.
 fn arm_sweep(s: &Segmenter, labels: &[u32], region: &[bool], joins: &[u32]) -> Option<ArmSweep> {
-    let mesh = &s.mesh.welded.mesh;
+    let selected = with_joins_near(s, labels, region, joins)?;
+    let cut = neck_cut(&s.mesh.welded.mesh, &s.graph, &s.areas, &selected).ok().flatten()?;
+    let smooth = cut.smoothed_lengths(SMOOTHING);
+    let middle = median(cut.faces.iter().zip(&cut.position).filter(|&(&f, _)| region[f]).map(|(_, &x)| x).collect())?;
+    let arm_high = middle >= 0.5;
+    let outer = |x: f64| if arm_high { x >= middle } else { x <= middle };
+    let entries = |keep: &dyn Fn(usize, f64) -> bool| -> Vec<usize> { (0..smooth.len()).filter(|&i| keep(cut.faces[i], cut.position[i])).collect() };
+    let width = median(entries(&|f, x| region[f] && outer(x)).iter().map(|&i| smooth[i]).collect())?;
+    let joins_width = median(entries(&|f, _| !region[f]).iter().map(|&i| smooth[i]).collect())?;
+    let on_border = |f: usize| region[f] && s.graph.neighbours[f].iter().any(|&(g, _)| !region[g as usize] && joins.contains(&labels[g as usize]));
+    let border = entries(&|f, _| on_border(f));
+    let border_past_middle = border.iter().filter(|&&i| outer(cut.position[i])).count() as f64 / border.len().max(1) as f64;
+    (width > 0.0).then_some(ArmSweep { cut, smooth, arm_high, middle, width, joins_width, border_past_middle })
+}
+
+/// `region` (#F marks) and the faces of `joins` within `JOIN_REACH` of its border.
+fn with_joins_near(s: &Segmenter, labels: &[u32], region: &[bool], joins: &[u32]) -> Option<Vec<bool>> {
     let centroids = &s.graph.centroids;
     let border: Vec<[f64; 3]> = (0..region.len())
         .filter(|&f| region[f] && s.graph.neighbours[f].iter().any(|&(g, _)| !region[g as usize]))
@@ -151,27 +167,9 @@ fn arm_sweep(s: &Segmenter, labels: &[u32], region: &[bool], joins: &[u32]) -> O
     if border.is_empty() {
         return None;
     }
-    let reach = JOIN_REACH * BoundingBox::of(&mesh.positions)?.diagonal();
+    let reach = JOIN_REACH * BoundingBox::of(&s.mesh.welded.mesh.positions)?.diagonal();
     let tree = PointIndex::new(&border);
-    let near = |f: usize| tree.any_within(centroids[f], reach);
-    let selected: Vec<bool> = (0..region.len()).map(|f| region[f] || (joins.contains(&labels[f]) && near(f))).collect();
-    let cut = neck_cut(mesh, &s.graph, &s.areas, &selected).ok().flatten()?;
-    let smooth = cut.smoothed_lengths(SMOOTHING);
-    let arm_positions: Vec<f64> = cut.faces.iter().zip(&cut.position).filter(|&(&f, _)| region[f]).map(|(_, &x)| x).collect();
-    let middle = median(arm_positions.clone())?;
-    let arm_high = middle >= 0.5;
-    let outer = |x: f64| if arm_high { x >= middle } else { x <= middle };
-    let lengths = |keep: &dyn Fn(usize, f64) -> bool| -> Vec<f64> {
-        (0..smooth.len()).filter(|&i| keep(cut.faces[i], cut.position[i])).map(|i| smooth[i]).collect()
-    };
-    let width = median(lengths(&|f, x| region[f] && outer(x)))?;
-    let joins_width = median(lengths(&|f, _| !region[f]))?;
-    let on_border: Vec<f64> = (0..cut.faces.len())
-        .filter(|&i| region[cut.faces[i]] && s.graph.neighbours[cut.faces[i]].iter().any(|&(g, _)| joins.contains(&labels[g as usize]) && !region[g as usize]))
-        .map(|i| cut.position[i])
-        .collect();
-    let border_past_middle = on_border.iter().filter(|&&x| outer(x)).count() as f64 / on_border.len().max(1) as f64;
-    (width > 0.0).then_some(ArmSweep { cut, smooth, arm_high, middle, width, joins_width, border_past_middle })
+    Some((0..region.len()).map(|f| region[f] || (joins.contains(&labels[f]) && tree.any_within(centroids[f], reach))).collect())
 }
 
 /// Each connected region of `label` holding at least `MIN_ARM_SHARE` of the surface, as #F marks.
@@ -188,22 +186,6 @@ fn arm_regions(s: &Segmenter, labels: &[u32], label: u32) -> Vec<Vec<bool>> {
         .filter(|&r| area[r as usize] >= MIN_ARM_SHARE * total)
         .map(|r| region.iter().map(|&q| q == r).collect())
         .collect()
-}
-
-/// The labels across an edge from `label`'s faces, ascending.
-fn borders_of(s: &Segmenter, labels: &[u32], label: u32) -> Vec<u32> {
-    let mut joins: Vec<u32> = s
-        .graph
-        .edges
-        .iter()
-        .filter_map(|e| {
-            let [a, b] = e.faces.map(|f| labels[f as usize]);
-            (a != b && (a == label || b == label)).then_some(if a == label { b } else { a })
-        })
-        .collect();
-    joins.sort_unstable();
-    joins.dedup();
-    joins
 }
 
 /// The join label holding most area among `faces`.

@@ -45,7 +45,7 @@ pub fn neck_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<NeckPart
 }
 
 /// Per label < `classes`: the labels of the faces across an edge from its faces, ascending.
-fn label_borders(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<Vec<u32>> {
+pub(super) fn label_borders(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<Vec<u32>> {
     let mut borders = vec![Vec::new(); classes];
     for e in &s.graph.edges {
         let [a, b] = e.faces.map(|f| labels[f as usize]);
