@@ -10,6 +10,7 @@ mod neck_parts;
 mod stray_regions;
 mod transfer_confidence;
 mod transfer_labels;
+mod whole_lenses;
 
 pub use align::{align, Similarity};
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
@@ -19,4 +20,5 @@ pub use neck_cut::{neck_cut, NeckCut};
 pub use neck_parts::{merge_neck_parts, neck_parts, place_necks, NeckPart};
 pub use stray_regions::{merge_stray_regions, one_region_labels};
 pub use transfer_confidence::transfer_confidence;
+pub use whole_lenses::whole_lenses;
 pub use transfer_labels::{transfer_labels, Template, TransferTimings, Transferred};

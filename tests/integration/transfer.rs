@@ -277,3 +277,23 @@ fn frames_in_many_pieces_transfer_lens_onto_lens_by_default() {
     let labels = vec![0; psb.areas.len()];
     assert_eq!(TransferRule::Auto.resolve(&[Template { segmenter: &psb, labels: &labels }], &c), TransferRule::Aligned);
 }
+
+#[test]
+fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
+    // PSB fronts hold their lenses; copied rigidly, 48's temples began on the eyeglasses'
+    // lenses (0.727 of the classes both have right).
+    let (a, la) = psb_semantic(48, shared!("psb-glasses/semantic/48.lab"));
+    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
+    assert_eq!(got.rule, TransferRule::Aligned);
+    // Real temple (0) against PSB temple (1); front, lens and nose pad against PSB front (0).
+    let (front, temple, lens, hardware) = (0, 1, 2, 4);
+    let (mut right, mut total) = (0.0, 0.0);
+    for f in (0..truth.len()).filter(|&f| truth[f] != hardware) {
+        total += c.areas[f];
+        right += if (got.labels[f] == temple) == (truth[f] == 0) { c.areas[f] } else { 0.0 };
+    }
+    eprintln!("48 → eyeglasses: {:.4}", right / total);
+    assert!(right / total >= 0.95, "48 → eyeglasses: {:.4}", right / total);
+    assert!((0..truth.len()).filter(|&f| truth[f] == lens).all(|f| got.labels[f] == front), "every lens face is front");
+}

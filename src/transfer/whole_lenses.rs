@@ -1,0 +1,30 @@
+use crate::segment::{label_regions, Segmenter};
+use nalgebra::DMatrix;
+
+/// Gives each lens of `target` — each connected region of its see-through faces (#F marks
+/// `see_through`) — the one label most of its area is carried as, in `p` (#F×K, changed in
+/// place), never one of `arms` (a lens sits in a front, not in a temple) unless only arms were
+/// carried there. A lens is one part on every frame; a rigid copy from a frame whose lenses
+/// are not marked (a PSB front holds them) carries the temple's start onto a lens's outer edge.
+pub fn whole_lenses(target: &Segmenter, see_through: &[bool], arms: &[u32], p: &mut DMatrix<f64>) {
+    if !see_through.contains(&true) {
+        return;
+    }
+    let marks: Vec<u32> = see_through.iter().map(|&s| s as u32).collect();
+    let (region, count) = label_regions(&target.graph, &marks);
+    let mut carried = DMatrix::<f64>::zeros(count, p.ncols());
+    for f in (0..marks.len()).filter(|&f| see_through[f]) {
+        let mut row = carried.row_mut(region[f] as usize);
+        row += p.row(f) * target.areas[f];
+    }
+    for f in (0..marks.len()).filter(|&f| see_through[f]) {
+        let lens = carried.row(region[f] as usize);
+        let weigh = |l: usize| if arms.contains(&(l as u32)) { lens[l] * ARM_WEIGHT } else { lens[l] };
+        let best = (0..lens.len()).max_by(|&a, &b| weigh(a).total_cmp(&weigh(b))).unwrap_or(0);
+        p.row_mut(f).fill(0.0);
+        p[(f, best)] = 1.0;
+    }
+}
+
+/// An arm's carried share of a lens counts this little against the other labels'.
+const ARM_WEIGHT: f64 = 1e-6;
