@@ -151,6 +151,14 @@ pub enum Command {
         /// The confidence column stays the transfer's.
         #[arg(long, default_value_t = 0)]
         corrections: usize,
+        /// Take the templates from this folder instead (same layouts), each onto every model
+        /// of DIR; needs --as.
+        #[arg(long)]
+        templates: Option<String>,
+        /// With --templates: per class of DIR's truth, the templates' class it is scored as, or
+        /// `-` to leave it out (real-frames/ against PSB front/temple: 1,0,0,0,-).
+        #[arg(long = "as", value_delimiter = ',')]
+        score_as: Vec<String>,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

@@ -12,13 +12,18 @@ pub struct EvalTransferArgs<'a> {
     pub verbose: bool,
     /// Clicks of a simulated user correcting each transferred result (0: none).
     pub corrections: usize,
+    /// Another folder whose models are the templates of every model of `dir`, and per class of
+    /// `dir`'s truth the templates' class it is scored as (`None`: left out).
+    pub templates: Option<(&'a str, Vec<Option<u32>>)>,
 }
 
-/// A model of the folder: its prepared mesh and its truth (#F welded faces).
+/// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
+/// counts for in the scores (#F: its own, or 0 for a class left out).
 struct Model {
     id: String,
     segmenter: Segmenter,
     truth: Vec<u32>,
+    weights: Vec<f64>,
 }
 
 /// Scores transfer between frames: every model with a truth file as the template of every other
@@ -27,11 +32,19 @@ struct Model {
 /// mean IoU of each class, and the share of the errors (by area) that fall on faces of
 /// confidence below 0.5, against the share of the surface those faces cover.
 pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
-    let models = load_models(args, io)?;
-    let classes = models.iter().flat_map(|m| m.truth.iter().copied()).max().unwrap_or(0) as usize + 1;
+    let mut targets = load_models(args.dir, args.truth, io)?;
+    let templates = match &args.templates {
+        Some((dir, classes)) => {
+            targets.iter_mut().try_for_each(|m| score_as(m, classes))?;
+            Some(load_models(dir, args.truth, io)?)
+        }
+        None => None,
+    };
+    let sources = templates.as_ref().unwrap_or(&targets);
+    let classes = sources.iter().flat_map(|m| m.truth.iter().copied()).max().unwrap_or(0) as usize + 1;
     let mut out = format!(
         "Transfer onto {} models of {}/{} (labels as they come)\n\n| rule | templates | mean | median | min | {} | errors below 0.5 confidence, of the surface |\n|---|---|---:|---:|---:|{}---:|\n",
-        models.len(),
+        targets.len(),
         args.dir,
         args.truth,
         (0..classes).map(|c| format!("IoU {c}")).collect::<Vec<_>>().join(" | "),
@@ -40,15 +53,15 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
     for &rule in args.rules {
         let mut single = Scores::default();
         let mut all = Scores::default();
-        for target in &models {
-            for source in models.iter().filter(|m| m.id != target.id) {
+        for target in &targets {
+            let others: Vec<&Model> = sources.iter().filter(|m| templates.is_some() || m.id != target.id).collect();
+            for &source in &others {
                 let score = score_pair(&[source], target, classes, rule, args.corrections)?;
                 if args.verbose {
                     io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": source.id, "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
                 }
                 single.push(score);
             }
-            let others: Vec<&Model> = models.iter().filter(|m| m.id != target.id).collect();
             let score = score_pair(&others, target, classes, rule, args.corrections)?;
             if args.verbose {
                 io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": "all others", "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
@@ -56,18 +69,31 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
             all.push(score);
         }
         out.push_str(&single.row(rule.name(), "one", classes));
-        out.push_str(&all.row(rule.name(), "all others", classes));
+        out.push_str(&all.row(rule.name(), if templates.is_some() { "all" } else { "all others" }, classes));
     }
     io.stdout(&out);
     Ok(())
 }
 
-fn load_models(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<Vec<Model>, String> {
-    let entries = io.list_dir(args.dir)?;
+/// Re-labels `m`'s truth in the templates' classes (`classes[c]` for its class c), leaving out
+/// (weight 0) the faces of classes mapped to none.
+fn score_as(m: &mut Model, classes: &[Option<u32>]) -> Result<(), String> {
+    for (t, w) in m.truth.iter_mut().zip(&mut m.weights) {
+        match classes.get(*t as usize) {
+            Some(Some(c)) => *t = *c,
+            Some(None) => (*t, *w) = (0, 0.0),
+            None => return Err(format!("{}: class {t} of its truth has no counterpart in --as", m.id)),
+        }
+    }
+    Ok(())
+}
+
+fn load_models(dir: &str, truth: &str, io: &mut dyn Io) -> Result<Vec<Model>, String> {
+    let entries = io.list_dir(dir)?;
     // Two layouts: PSB's (off/ID.off, TRUTH/ID.lab) and one folder per frame (ID/scene.gltf
     // with its buffers and ID/truth.seg, as real-frames/ holds them).
     let psb = entries.iter().any(|e| e == "off");
-    let truth_dir = format!("{}/{}", args.dir, args.truth);
+    let truth_dir = format!("{dir}/{truth}");
     let mut ids: Vec<String> = if psb {
         io.list_dir(&truth_dir)?.into_iter().filter_map(|f| f.strip_suffix(".lab").map(String::from)).collect()
     } else {
@@ -75,19 +101,20 @@ fn load_models(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<Vec<Model>, S
     };
     ids.sort();
     if ids.len() < 2 {
-        return Err(format!("{}: transfer needs at least two models with truth", args.dir));
+        return Err(format!("{dir}: transfer needs at least two models with truth"));
     }
     let mut models = Vec::new();
     for id in ids {
         let (mesh_path, truth_path) = if psb {
-            (format!("{}/off/{id}.off", args.dir), format!("{truth_dir}/{id}.lab"))
+            (format!("{dir}/off/{id}.off"), format!("{truth_dir}/{id}.lab"))
         } else {
-            (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}/truth.seg", args.dir))
+            (format!("{dir}/{id}/scene.gltf"), format!("{dir}/{id}/truth.seg"))
         };
         let mesh = load_mesh_file(&mesh_path, io)?;
         let segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let truth = read_labels(&segmenter, &truth_path, io)?;
-        models.push(Model { id, segmenter, truth });
+        let weights = segmenter.areas.clone();
+        models.push(Model { id, segmenter, truth, weights });
     }
     Ok(models)
 }
@@ -111,11 +138,11 @@ fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: Transfer
     let corrections = if got.seeds.is_empty() { 0 } else { corrections };
     let transferred = got.labels.clone();
     for _ in 0..corrections {
-        let Some(click) = simulate_correction(&s.graph, &s.areas, &got.labels, &target.truth) else { break };
+        let Some(click) = simulate_correction(&s.graph, &target.weights, &got.labels, &target.truth) else { break };
         clicks.push(click);
         got.labels = s.segment_corrected(&clicks, &got.seeds, &transferred, classes, Method::Default).map_err(|e| format!("{}: {e}", target.id))?;
     }
-    let areas = &target.segmenter.areas;
+    let areas = &target.weights;
     let wrong_faces = (0..areas.len()).filter(|&f| got.labels[f] != target.truth[f]);
     let wrong = wrong_faces.fold((0.0, 0.0), |(all, low), f| (all + areas[f], low + if got.confidence[f] < 0.5 { areas[f] } else { 0.0 }));
     let uncertain = (0..areas.len()).filter(|&f| got.confidence[f] < 0.5).map(|f| areas[f]).sum::<f64>() / areas.iter().sum::<f64>();

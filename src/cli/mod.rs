@@ -42,7 +42,9 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
         Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
-        Command::EvalTransfer { dir, truth, rules, verbose, corrections } => eval_transfer_command(&dir, &truth, &rules, verbose, corrections, io),
+        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as } => {
+            eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), io)
+        }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
@@ -109,9 +111,22 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
     eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
 }
 
-fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, corrections: usize, io: &mut dyn Io) -> Result<(), String> {
+fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, corrections: usize, templates: Option<(&str, Vec<String>)>, io: &mut dyn Io) -> Result<(), String> {
     let rules: Vec<crate::transfer::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
-    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose, corrections }, io)
+    let templates = match templates {
+        Some((_, classes)) if classes.is_empty() => return Err("--templates needs --as: per class of the folder's truth, the templates' class or -".into()),
+        Some((t, classes)) => Some((t, classes.iter().map(|c| score_class(c)).collect::<Result<_, _>>()?)),
+        None => None,
+    };
+    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose, corrections, templates }, io)
+}
+
+/// One entry of `--as`: a class number, or `-` for none.
+fn score_class(c: &str) -> Result<Option<u32>, String> {
+    match c.trim() {
+        "-" => Ok(None),
+        n => n.parse().map(Some).map_err(|_| format!("--as: '{n}' is neither a class number nor -")),
+    }
 }
 
 /// Labels per welded face from a `.seg` file (one label per input face).

@@ -80,6 +80,10 @@ fn bad_arguments_and_files_fail_with_a_message() {
     assert!(io.err.contains("/nonexistent.off"));
     assert_eq!(lunette("segment", &mut io), 2);
     assert_eq!(lunette(&format!("segment {DATA}/off/46.off --seeds /nonexistent.json --out x.seg"), &mut io), 1);
+    assert_eq!(lunette(&format!("eval-transfer {DATA} --templates {DATA}"), &mut io), 1);
+    assert!(io.err.contains("--templates needs --as"), "{}", io.err);
+    assert_eq!(lunette(&format!("eval-transfer {DATA} --templates {DATA} --as 1,x"), &mut io), 1);
+    assert!(io.err.contains("'x' is neither a class number nor -"), "{}", io.err);
 }
 
 #[test]
