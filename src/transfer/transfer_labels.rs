@@ -1,4 +1,4 @@
-use super::{whole_lenses, align, arm_parts, merge_arm_parts, place_arms, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -72,12 +72,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         };
     }
     p /= templates.len() as f64;
+    // The rigid rules' lenses (see-through faces), each made one part (`whole_lenses`).
     let lenses = if matches!(rule, TransferRule::Aligned | TransferRule::Copy) { see_through(&target.mesh) } else { Vec::new() };
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());
-        if matches!(rule, TransferRule::Aligned | TransferRule::Copy) {
-            whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
-        }
+        whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
         place_arms(target, &mut p, &arms);
         let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
         place_necks(target, &mut p, &merge_neck_parts(&parts));
@@ -97,9 +96,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             // Each lens has its one label already: no seed is spent on it, and it keeps it.
             let mut seeds = carried_seeds(&target.mesh.welded.mesh, &target.graph, &without_rows(&p, &lenses), SEEDS_PER_LABEL);
             let mut labels = target.segment(&seeds, classes, Method::Default)?;
-            let whole = argmax(&p);
-            for f in (0..lenses.len()).filter(|&f| lenses[f]) {
-                labels[f] = whole[f];
+            if lenses.contains(&true) {
+                let whole = argmax(&p);
+                for f in (0..lenses.len()).filter(|&f| lenses[f]) {
+                    labels[f] = whole[f];
+                }
             }
             if merge_stray_regions(&target.graph, &target.areas, &mut labels, &one_region_everywhere(templates, classes)) {
                 // A carried seed left on a stray would bring it back at a correction.
