@@ -1,5 +1,5 @@
 use super::neck_cut::{neck_cut, NeckCut};
-use super::neck_parts::{give, label_borders};
+use super::neck_parts::{give, label_borders, largest_join};
 use crate::mesh::{BoundingBox, PointIndex};
 use crate::segment::{argmax, label_regions, Segmenter};
 use nalgebra::DMatrix;
@@ -129,7 +129,7 @@ impl ArmSweep {
         let order: Vec<usize> = if self.arm_high { (0..n).rev().collect() } else { (0..n).collect() };
         let mut reach = Reach::Arm;
         for i in order {
-            let outer = if self.arm_high { self.cut.position[i] >= self.middle } else { self.cut.position[i] <= self.middle };
+            let outer = outer_side(self.cut.position[i], self.middle, self.arm_high);
             let ratio = self.smooth[i] / self.width;
             if !outer && reach != Reach::Join && ratio > KNEE {
                 reach = if ratio > WIDE { Reach::Join } else { Reach::Knee };
@@ -147,7 +147,7 @@ fn arm_sweep(s: &Segmenter, labels: &[u32], region: &[bool], joins: &[u32]) -> O
     let smooth = cut.smoothed_lengths(SMOOTHING);
     let middle = median(cut.faces.iter().zip(&cut.position).filter(|&(&f, _)| region[f]).map(|(_, &x)| x).collect())?;
     let arm_high = middle >= 0.5;
-    let outer = |x: f64| if arm_high { x >= middle } else { x <= middle };
+    let outer = |x: f64| outer_side(x, middle, arm_high);
     let entries = |keep: &dyn Fn(usize, f64) -> bool| -> Vec<usize> { (0..smooth.len()).filter(|&i| keep(cut.faces[i], cut.position[i])).collect() };
     let width = median(entries(&|f, x| region[f] && outer(x)).iter().map(|&i| smooth[i]).collect())?;
     let joins_width = median(entries(&|f, _| !region[f]).iter().map(|&i| smooth[i]).collect())?;
@@ -188,10 +188,9 @@ fn arm_regions(s: &Segmenter, labels: &[u32], label: u32) -> Vec<Vec<bool>> {
         .collect()
 }
 
-/// The join label holding most area among `faces`.
-fn largest_join(target: &Segmenter, labels: &[u32], faces: &[usize], joins: &[u32]) -> u32 {
-    let area = |j: u32| faces.iter().filter(|&&f| labels[f] == j).map(|&f| target.areas[f]).sum::<f64>();
-    joins.iter().copied().max_by(|&a, &b| area(a).total_cmp(&area(b))).unwrap_or(0)
+/// Whether sweep position `x` lies on the arm's outer side of its `middle` (towards its tip).
+fn outer_side(x: f64, middle: f64, arm_high: bool) -> bool {
+    if arm_high { x >= middle } else { x <= middle }
 }
 
 fn median(mut values: Vec<f64>) -> Option<f64> {

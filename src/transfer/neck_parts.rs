@@ -94,7 +94,8 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
         let (mid, half) = ((lo + hi) / 2.0, ((hi - lo) / 2.0).max(part.share / 4.0));
         let reach: Vec<f64> = cut.position.iter().map(|&x| (x - mid).abs() / half).collect();
         let band: Vec<bool> = reach.iter().map(|&r| r <= 1.0).collect();
-        let fallback = largest_join(target, &labels, &cut.faces, &band, &part.joins);
+        let outside: Vec<usize> = cut.faces.iter().zip(&band).filter(|&(_, &b)| !b).map(|(&f, _)| f).collect();
+        let fallback = largest_join(target, &labels, &outside, &part.joins);
         for (&f, &r) in cut.faces.iter().zip(&reach) {
             if r <= 1.0 || labels[f] == part.label {
                 give(p, f, part.label as usize, fallback as usize, if r <= CORE { 1.0 } else if r <= 1.0 { 0.5 } else { 0.0 });
@@ -130,8 +131,8 @@ pub(super) fn give(p: &mut DMatrix<f64>, f: usize, label: usize, fallback: usize
     row[label] = weight;
 }
 
-/// The join label holding most area among the faces outside the band.
-fn largest_join(target: &Segmenter, labels: &[u32], faces: &[usize], band: &[bool], joins: &[u32]) -> u32 {
-    let area = |j: u32| faces.iter().zip(band).filter(|&(&f, &b)| !b && labels[f] == j).map(|(&f, _)| target.areas[f]).sum::<f64>();
+/// The join label holding most area among `faces`.
+pub(super) fn largest_join(target: &Segmenter, labels: &[u32], faces: &[usize], joins: &[u32]) -> u32 {
+    let area = |j: u32| faces.iter().filter(|&&f| labels[f] == j).map(|&f| target.areas[f]).sum::<f64>();
     joins.iter().copied().max_by(|&a, &b| area(a).total_cmp(&area(b))).unwrap_or(0)
 }

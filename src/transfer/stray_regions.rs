@@ -24,8 +24,9 @@ pub fn one_region_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<b
 /// Relabels the strays of every label `one_region` marks (#F `labels`, `areas` of `graph`'s
 /// faces, changed in place): its regions far smaller than its largest, which a map left on
 /// another part (a patch of front on a longer temple), take the label they border most, as a
-/// seedless region does when segmenting (`merge_seedless_regions`). Returns whether any face
-/// changed.
+/// seedless region does when segmenting (`merge_seedless_regions`); then a small patch of
+/// another label that cuts such a label in two joins it (`mend_split_labels`). Returns whether
+/// any face changed.
 pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) -> bool {
     let (region, count) = label_regions(graph, labels);
     let (area, label) = region_areas(&region, count, labels, areas);
@@ -60,24 +61,26 @@ pub fn merge_stray_regions(graph: &FaceGraph, areas: &[f64], labels: &mut [u32],
 fn mend_split_labels(graph: &FaceGraph, areas: &[f64], labels: &mut [u32], one_region: &[bool]) {
     let (region, count) = label_regions(graph, labels);
     let (area, label) = region_areas(&region, count, labels, areas);
-    let mut touches: Vec<std::collections::BTreeSet<u32>> = vec![Default::default(); count];
+    let is_one = |r: usize| one_region.get(label[r] as usize) == Some(&true);
+    // Per region: the regions of one-region labels across its border.
+    let mut touches: Vec<std::collections::BTreeSet<usize>> = vec![Default::default(); count];
     for (f, ns) in graph.neighbours.iter().enumerate() {
         for &(g, _) in ns {
-            let (r, q) = (region[f] as usize, region[g as usize]);
-            if one_region.get(label[q as usize] as usize) == Some(&true) && label[r] != label[q as usize] {
+            let (r, q) = (region[f] as usize, region[g as usize] as usize);
+            if is_one(q) && label[r] != label[q] {
                 touches[r].insert(q);
             }
         }
     }
     let mut relabel = vec![None; count];
-    for r in (0..count).filter(|&r| one_region.get(label[r] as usize) != Some(&true)) {
-        for l in 0..one_region.len() as u32 {
-            let split: Vec<u32> = touches[r].iter().copied().filter(|&q| label[q as usize] == l).collect();
-            let whole: f64 = split.iter().map(|&q| area[q as usize]).sum();
-            if split.len() >= 2 && area[r] <= STRAY_SHARE * whole {
-                relabel[r] = Some(l);
-            }
+    for r in (0..count).filter(|&r| !is_one(r)) {
+        // Per one-region label across the border: how many of its regions, and their area.
+        let mut split = std::collections::BTreeMap::<u32, (usize, f64)>::new();
+        for &q in &touches[r] {
+            let entry = split.entry(label[q]).or_default();
+            *entry = (entry.0 + 1, entry.1 + area[q]);
         }
+        relabel[r] = split.into_iter().find(|&(_, (n, whole))| n >= 2 && area[r] <= STRAY_SHARE * whole).map(|(l, _)| l);
     }
     for (f, &r) in region.iter().enumerate() {
         if let Some(l) = relabel[r as usize] {

@@ -76,10 +76,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let lenses = if matches!(rule, TransferRule::Aligned | TransferRule::Copy) { see_through(&target.mesh) } else { Vec::new() };
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());
-        whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
         place_arms(target, &mut p, &arms);
         let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
         place_necks(target, &mut p, &merge_neck_parts(&parts));
+        // Last, so that each lens keeps the one label it is given.
+        whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
     }
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {

@@ -19,12 +19,9 @@ pub fn whole_lenses(target: &Segmenter, see_through: &[bool], arms: &[u32], p: &
     }
     for f in (0..marks.len()).filter(|&f| see_through[f]) {
         let lens = carried.row(region[f] as usize);
-        let weigh = |l: usize| if arms.contains(&(l as u32)) { lens[l] * ARM_WEIGHT } else { lens[l] };
-        let best = (0..lens.len()).max_by(|&a, &b| weigh(a).total_cmp(&weigh(b))).unwrap_or(0);
+        let most = |keep: &dyn Fn(usize) -> bool| (0..lens.len()).filter(|&l| keep(l) && lens[l] > 0.0).max_by(|&a, &b| lens[a].total_cmp(&lens[b]));
+        let best = most(&|l| !arms.contains(&(l as u32))).or_else(|| most(&|_| true)).unwrap_or(0);
         p.row_mut(f).fill(0.0);
         p[(f, best)] = 1.0;
     }
 }
-
-/// An arm's carried share of a lens counts this little against the other labels'.
-const ARM_WEIGHT: f64 = 1e-6;
