@@ -11,6 +11,7 @@ mod stray_regions;
 mod transfer_confidence;
 mod transfer_labels;
 mod whole_lenses;
+mod whole_pieces;
 
 pub use align::{align, Similarity};
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
@@ -21,4 +22,5 @@ pub use neck_parts::{merge_neck_parts, neck_parts, place_necks, NeckPart};
 pub use stray_regions::{merge_stray_regions, one_region_labels};
 pub use transfer_confidence::transfer_confidence;
 pub use whole_lenses::whole_lenses;
+pub use whole_pieces::whole_pieces;
 pub use transfer_labels::{transfer_labels, Template, TransferTimings, Transferred};

@@ -1,5 +1,5 @@
-use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
-use crate::mesh::{see_through_faces, LoadedMesh, PointIndex};
+use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use crate::mesh::{lens_faces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
@@ -72,15 +72,21 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         };
     }
     p /= templates.len() as f64;
-    // The rigid rules' lenses (see-through faces), each made one part (`whole_lenses`).
-    let lenses = if matches!(rule, TransferRule::Aligned | TransferRule::Copy) { see_through(&target.mesh) } else { Vec::new() };
+    // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
+    let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
+    let lenses = if rigid { lens_faces(&target.mesh) } else { Vec::new() };
+    let mut agreement = None;
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());
         place_arms(target, &mut p, &arms);
         let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
         place_necks(target, &mut p, &merge_neck_parts(&parts));
-        // Last, so that each lens keeps the one label it is given.
         whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
+        if rigid {
+            // A piece's faces carried as another label stay uncertain once it is made whole.
+            agreement = Some(p.clone());
+            whole_pieces(target, &lenses, &mut p);
+        }
     }
     let carry = start.elapsed().as_secs_f64();
     let (labels, seeds) = match rule {
@@ -111,7 +117,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         }
     };
     let segment = start.elapsed().as_secs_f64() - carry;
-    let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &p, &labels);
+    let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, agreement.as_ref().unwrap_or(&p), &labels);
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })
 }
@@ -197,11 +203,11 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
 /// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
-/// both frames have see-through faces (lenses), each face looks among the template's faces of
+/// both frames have lenses (`lens_faces`), each face looks among the template's faces of
 /// its own kind: a lens sits inside its rim, and rims differ in width between frames.
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
-    let (kind_s, kind_t) = (see_through(&t.segmenter.mesh), see_through(&target.mesh));
+    let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), lens_faces(&target.mesh));
     let split = kind_s.contains(&true) && kind_t.contains(&true);
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
     let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
@@ -212,9 +218,4 @@ fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &
         p[(f, t.labels[faces[k][trees[k].nearest(sim.apply(c))]] as usize)] = 1.0;
     }
     p
-}
-
-/// Whether each welded face (#F) is drawn see-through.
-fn see_through(mesh: &LoadedMesh) -> Vec<bool> {
-    see_through_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize))
 }

@@ -297,3 +297,39 @@ fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
     assert!(right / total >= 0.95, "48 → eyeglasses: {:.4}", right / total);
     assert!((0..truth.len()).filter(|&f| truth[f] == lens).all(|f| got.labels[f] == front), "every lens face is front");
 }
+
+#[test]
+fn a_see_through_temple_tip_is_no_lens() {
+    // Sport B307 draws its lenses and its rubber temple tips see-through.
+    let (s, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let lens = lunette::mesh::lens_faces(&s.mesh);
+    let marked = lunette::mesh::see_through_faces(&s.mesh.parts, s.mesh.welded.input_face.iter().map(|&f| f as usize));
+    let area = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| s.areas[f]).sum::<f64>();
+    assert!(area(&|f| marked[f] && truth[f] == 0) > 0.01 * area(&|_| true), "the tips are drawn see-through");
+    assert_eq!(area(&|f| lens[f] != (truth[f] == 2)), 0.0, "lens faces are exactly the true lenses");
+}
+
+#[test]
+fn a_templates_nose_pads_stay_off_a_front_that_has_none() {
+    // The eyeglasses' pads are pieces of their own behind its bridge; a rigid copy put them
+    // on a third of the plastic sunglasses' front, one piece (0.884 right).
+    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    let pad: f64 = (0..truth.len()).filter(|&f| got.labels[f] == 3).map(|f| c.areas[f]).sum::<f64>() / c.areas.iter().sum::<f64>();
+    eprintln!("eyeglasses → plastic sunglasses: {accuracy:.4}, nose pad on {pad:.4} of the surface");
+    assert!(accuracy >= 0.97, "{accuracy}");
+    assert_eq!(pad, 0.0);
+}
+
+#[test]
+fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
+    // Pieces are made whole only below half the frame: a PSB frame is one piece.
+    let (a, la) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    let (c, truth) = psb_semantic(41, shared!("psb-glasses/semantic/41.lab"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Copy).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("42 → 41 by copy: {accuracy:.4}");
+    assert!(accuracy >= 0.9, "{accuracy}");
+}

@@ -1,0 +1,31 @@
+use crate::segment::Segmenter;
+use nalgebra::DMatrix;
+
+/// A piece holding more than this share of the frame's area (lenses aside) may be several
+/// parts modelled as one (a front with its temples), and keeps what was carried onto it.
+const MAX_WHOLE_PIECE: f64 = 0.5;
+
+/// On a frame in many pieces, gives each connected piece of `target` (its faces that are not
+/// `lenses`, #F) the one label most of its area is carried as, in `p` (#F×K, changed in
+/// place). A real frame's separate pieces — a temple, a rim, a nose pad, a hinge — are each one
+/// part, but a rigid copy carries the template's nearest part onto whatever lies near it (a
+/// template's nose pads onto a front that has none). The largest pieces are left alone.
+pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) {
+    let mesh = &target.mesh;
+    let piece: Vec<usize> = mesh.welded.mesh.faces.iter().map(|f| mesh.topology.vertex_component[f[0] as usize] as usize).collect();
+    let open = |f: usize| !lenses.get(f).copied().unwrap_or(false);
+    let mut carried = DMatrix::<f64>::zeros(mesh.topology.components, p.ncols());
+    for f in (0..piece.len()).filter(|&f| open(f)) {
+        let mut row = carried.row_mut(piece[f]);
+        row += p.row(f) * target.areas[f];
+    }
+    let total = carried.sum();
+    for f in (0..piece.len()).filter(|&f| open(f)) {
+        let held = carried.row(piece[f]);
+        if held.sum() <= MAX_WHOLE_PIECE * total && held.sum() > 0.0 {
+            let best = held.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |(l, _)| l);
+            p.row_mut(f).fill(0.0);
+            p[(f, best)] = 1.0;
+        }
+    }
+}
