@@ -75,7 +75,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
     let lenses = if rigid { lens_faces(&target.mesh) } else { Vec::new() };
-    let mut agreement = None;
+    let (mut agreement, mut clear) = (None, None);
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());
         place_arms(target, &mut p, &arms);
@@ -83,9 +83,10 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         place_necks(target, &mut p, &merge_neck_parts(&parts));
         whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
         if rigid {
-            // A piece's faces carried as another label stay uncertain once it is made whole.
+            // A piece's faces carried as another label stay uncertain once it is made whole,
+            // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
-            whole_pieces(target, &lenses, &mut p);
+            clear = Some(whole_pieces(target, &lenses, &mut p));
         }
     }
     let carry = start.elapsed().as_secs_f64();
@@ -117,7 +118,10 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         }
     };
     let segment = start.elapsed().as_secs_f64() - carry;
-    let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, agreement.as_ref().unwrap_or(&p), &labels);
+    let mut confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, agreement.as_ref().unwrap_or(&p), &labels);
+    if let Some(clear) = clear {
+        confidence.iter_mut().zip(clear).for_each(|(c, k)| *c = c.min(k));
+    }
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })
 }

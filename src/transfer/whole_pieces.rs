@@ -10,7 +10,9 @@ const MAX_WHOLE_PIECE: f64 = 0.5;
 /// place). A real frame's separate pieces — a temple, a rim, a nose pad, a hinge — are each one
 /// part, but a rigid copy carries the template's nearest part onto whatever lies near it (a
 /// template's nose pads onto a front that has none). The largest pieces are left alone.
-pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) {
+/// Returns #F in [0, 1]: how clearly each face's piece was carried as its label (the share of
+/// its area carried so, less the next label's), 1 where no piece was made whole.
+pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) -> Vec<f64> {
     let mesh = &target.mesh;
     let piece: Vec<usize> = mesh.welded.mesh.faces.iter().map(|f| mesh.topology.vertex_component[f[0] as usize] as usize).collect();
     let open = |f: usize| !lenses.get(f).copied().unwrap_or(false);
@@ -20,12 +22,16 @@ pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) {
         row += p.row(f) * target.areas[f];
     }
     let total = carried.sum();
+    let mut clear = vec![1.0; piece.len()];
     for f in (0..piece.len()).filter(|&f| open(f)) {
         let held = carried.row(piece[f]);
         if held.sum() <= MAX_WHOLE_PIECE * total && held.sum() > 0.0 {
-            let best = held.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |(l, _)| l);
+            let mut shares: Vec<(usize, f64)> = held.iter().map(|&a| a / held.sum()).enumerate().collect();
+            shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+            clear[f] = shares[0].1 - shares.get(1).map_or(0.0, |s| s.1);
             p.row_mut(f).fill(0.0);
-            p[(f, best)] = 1.0;
+            p[(f, shares[0].0)] = 1.0;
         }
     }
+    clear
 }

@@ -333,3 +333,20 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
     eprintln!("42 → 41 by copy: {accuracy:.4}");
     assert!(accuracy >= 0.9, "{accuracy}");
 }
+
+#[test]
+fn a_piece_carried_as_two_labels_alike_is_uncertain() {
+    // The eyeglasses' rims end where sport B307's hinge pieces begin: those pieces are carried
+    // part temple, part front, and made whole the wrong way.
+    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let (mut wrong, mut flagged) = (0.0, 0.0);
+    for f in (0..truth.len()).filter(|&f| got.labels[f] != truth[f]) {
+        wrong += c.areas[f];
+        flagged += if got.confidence[f] < 0.5 { c.areas[f] } else { 0.0 };
+    }
+    let total: f64 = c.areas.iter().sum();
+    eprintln!("eyeglasses → sport-b307: {:.4}, {:.2} of the errors below 0.5 confidence", 1.0 - wrong / total, flagged / wrong);
+    assert!(wrong > 0.01 * total && flagged >= 0.8 * wrong, "{flagged} of {wrong}");
+}
