@@ -1,4 +1,4 @@
-use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -86,7 +86,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
-            clear = Some(whole_pieces(target, &lenses, &mut p));
+            let mut small = DMatrix::from_element(classes, classes, false);
+            for t in templates {
+                small.zip_apply(&small_parts_of_pieces(t.segmenter, t.labels, classes), |a, b| *a |= b);
+            }
+            clear = Some(whole_pieces(target, &lenses, &small, &mut p));
         }
     }
     let carry = start.elapsed().as_secs_f64();

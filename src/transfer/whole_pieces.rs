@@ -4,15 +4,20 @@ use nalgebra::DMatrix;
 /// A piece holding more than this share of the frame's area (lenses aside) may be several
 /// parts modelled as one (a front with its temples), and keeps what was carried onto it.
 const MAX_WHOLE_PIECE: f64 = 0.5;
+/// A label is carried onto a piece when it holds at least this share of it.
+const HOLDS: f64 = 0.01;
 
 /// On a frame in many pieces, gives each connected piece of `target` (its faces that are not
 /// `lenses`, #F) the one label most of its area is carried as, in `p` (#F×K, changed in
 /// place). A real frame's separate pieces — a temple, a rim, a nose pad, a hinge — are each one
 /// part, but a rigid copy carries the template's nearest part onto whatever lies near it (a
-/// template's nose pads onto a front that has none). The largest pieces are left alone.
+/// template's nose pads onto a front that has none). The largest pieces are left alone, and
+/// so is a piece carried partly as a label the templates draw as a small part of pieces of its
+/// most carried label (`small`, K×K: `small_parts_of_pieces`; a bridge on a one-piece front
+/// must not go to the rims).
 /// Returns #F in [0, 1]: how clearly each face's piece was carried as its label (the share of
 /// its area carried so, less the next label's), 1 where no piece was made whole.
-pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) -> Vec<f64> {
+pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, p: &mut DMatrix<f64>) -> Vec<f64> {
     let mesh = &target.mesh;
     let piece: Vec<usize> = mesh.welded.mesh.faces.iter().map(|f| mesh.topology.vertex_component[f[0] as usize] as usize).collect();
     let open = |f: usize| !lenses.get(f).copied().unwrap_or(false);
@@ -28,6 +33,9 @@ pub fn whole_pieces(target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) -
         if held.sum() <= MAX_WHOLE_PIECE * total && held.sum() > 0.0 {
             let mut shares: Vec<(usize, f64)> = held.iter().map(|&a| a / held.sum()).enumerate().collect();
             shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+            if shares.iter().skip(1).any(|&(l, share)| share >= HOLDS && small[(shares[0].0, l)]) {
+                continue;
+            }
             clear[f] = shares[0].1 - shares.get(1).map_or(0.0, |s| s.1);
             p.row_mut(f).fill(0.0);
             p[(f, shares[0].0)] = 1.0;

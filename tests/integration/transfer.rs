@@ -350,3 +350,22 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     eprintln!("eyeglasses → sport-b307: {:.4}, {:.2} of the errors below 0.5 confidence", 1.0 - wrong / total, flagged / wrong);
     assert!(wrong > 0.01 * total && flagged >= 0.8 * wrong, "{flagged} of {wrong}");
 }
+
+#[test]
+fn a_bridge_drawn_on_a_one_piece_front_is_carried() {
+    // The plastic sunglasses' front is one piece; a shop labels its middle "bridge". Sport
+    // B307's front is a piece (with its lenses) under half the frame: it must not go whole to the
+    // front's label, which would wipe the bridge out.
+    let (a, mut la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (front, bridge) = (1, 5);
+    let centroids = a.mesh.welded.mesh.centroids();
+    let half_width = centroids.iter().map(|c| c[0].abs()).fold(0.0, f64::max);
+    let middle: Vec<usize> = (0..la.len()).filter(|&f| la[f] == front && centroids[f][0].abs() < 0.1 * half_width).collect();
+    middle.into_iter().for_each(|f| la[f] = bridge);
+    let (c, _) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 6, &c, TransferRule::Auto).unwrap();
+    let share = |labels: &[u32], areas: &[f64], l: u32| (0..labels.len()).filter(|&f| labels[f] == l).map(|f| areas[f]).sum::<f64>() / areas.iter().sum::<f64>();
+    let (carried, drawn) = (share(&got.labels, &c.areas, bridge), share(&la, &a.areas, bridge));
+    eprintln!("bridge: {drawn:.4} of the template, {carried:.4} of the target");
+    assert!(carried >= 0.3 * drawn, "bridge {carried} of the target, {drawn} of the template");
+}
