@@ -81,6 +81,8 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         place_arms(target, &mut p, &arms);
         let parts: Vec<_> = templates.iter().map(|t| neck_parts(t.segmenter, t.labels, classes)).collect();
         place_necks(target, &mut p, &merge_neck_parts(&parts));
+        // After the arms and necks, so that each lens keeps the one label it is given (pieces
+        // are made whole around the lenses).
         whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
         if rigid {
             // A piece's faces carried as another label stay uncertain once it is made whole,

@@ -27,19 +27,30 @@ pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, 
         row += p.row(f) * target.areas[f];
     }
     let total = carried.sum();
+    let verdicts: Vec<Option<(usize, f64)>> = carried.row_iter().map(|held| verdict(&held.iter().copied().collect::<Vec<_>>(), total, small)).collect();
     let mut clear = vec![1.0; piece.len()];
     for f in (0..piece.len()).filter(|&f| open(f)) {
-        let held = carried.row(piece[f]);
-        if held.sum() <= MAX_WHOLE_PIECE * total && held.sum() > 0.0 {
-            let mut shares: Vec<(usize, f64)> = held.iter().map(|&a| a / held.sum()).enumerate().collect();
-            shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-            if shares.iter().skip(1).any(|&(l, share)| share >= HOLDS && small[(shares[0].0, l)]) {
-                continue;
-            }
-            clear[f] = shares[0].1 - shares.get(1).map_or(0.0, |s| s.1);
+        if let Some((label, margin)) = verdicts[piece[f]] {
+            clear[f] = margin;
             p.row_mut(f).fill(0.0);
-            p[(f, shares[0].0)] = 1.0;
+            p[(f, label)] = 1.0;
         }
     }
     clear
+}
+
+/// The label a piece carried as `held` (area per label) takes, and by what margin (its share less
+/// the next label's); none for a piece too large, empty, or carrying a small part of its winner.
+fn verdict(held: &[f64], total: f64, small: &DMatrix<bool>) -> Option<(usize, f64)> {
+    let sum: f64 = held.iter().sum();
+    if sum <= 0.0 || sum > MAX_WHOLE_PIECE * total {
+        return None;
+    }
+    let mut shares: Vec<(usize, f64)> = held.iter().map(|&a| a / sum).enumerate().collect();
+    shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let winner = shares[0].0;
+    if shares.iter().skip(1).any(|&(l, share)| share >= HOLDS && small[(winner, l)]) {
+        return None;
+    }
+    Some((winner, shares[0].1 - shares.get(1).map_or(0.0, |s| s.1)))
 }

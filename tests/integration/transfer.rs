@@ -328,10 +328,8 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
     // Pieces are made whole only below half the frame: a PSB frame is one piece.
     let (a, la) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
     let (c, truth) = psb_semantic(41, shared!("psb-glasses/semantic/41.lab"));
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Copy).unwrap();
-    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
-    eprintln!("42 → 41 by copy: {accuracy:.4}");
-    assert!(accuracy >= 0.9, "{accuracy}");
+    let accuracy = rule_accuracy(&a, &la, &c, &truth, TransferRule::Copy);
+    assert!(accuracy >= 0.9, "42 → 41 by copy: {accuracy}");
 }
 
 #[test]
