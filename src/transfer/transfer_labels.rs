@@ -161,11 +161,11 @@ const ONE_PIECE_SHARE: f64 = 0.9;
 impl TransferRule {
     /// The rule `Auto` stands for on these meshes; any other rule is itself. Frames in one
     /// piece: `fmap`. In many pieces: `copy` when every frame marks its lenses (see-through
-    /// faces), whose per-face copy then keeps the lens borders that the seeds' segmentation
+    /// regions shaped as lenses, `lens_faces`), whose per-face copy then keeps the lens borders that the seeds' segmentation
     /// blurs where a lens is welded to its rim; `aligned` otherwise (docs/transfer.md).
     pub fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
         let one_piece = |s: &Segmenter| largest_piece_share(s) >= ONE_PIECE_SHARE;
-        let marks_lenses = |s: &Segmenter| s.mesh.parts.iter().any(|p| p.see_through);
+        let marks_lenses = |s: &Segmenter| lens_faces(&s.mesh).contains(&true);
         let all = |test: &dyn Fn(&Segmenter) -> bool| test(target) && templates.iter().all(|t| test(t.segmenter));
         match self {
             TransferRule::Auto if all(&one_piece) => TransferRule::Fmap,
