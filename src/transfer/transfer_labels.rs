@@ -59,6 +59,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let start = Instant::now();
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     let mut carried = Vec::new();
+    let target_lenses = if rule == TransferRule::Fmap { Vec::new() } else { lens_faces(&target.mesh) };
     for t in templates {
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
@@ -67,14 +68,14 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
                 if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
-                aligned_distribution(t, classes, target, &alignment.0)
+                aligned_distribution(t, classes, target, &target_lenses, &alignment.0)
             }
         };
     }
     p /= templates.len() as f64;
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
-    let lenses = if rigid { lens_faces(&target.mesh) } else { Vec::new() };
+    let lenses = if rigid { target_lenses } else { Vec::new() };
     let (mut agreement, mut clear) = (None, None);
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());
@@ -213,11 +214,12 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
 /// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
-/// both frames have lenses (`lens_faces`), each face looks among the template's faces of
-/// its own kind: a lens sits inside its rim, and rims differ in width between frames.
-fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, sim: &Similarity) -> DMatrix<f64> {
+/// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
+/// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
+/// width between frames.
+fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
-    let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), lens_faces(&target.mesh));
+    let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), target_lenses);
     let split = kind_s.contains(&true) && kind_t.contains(&true);
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
     let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
