@@ -48,6 +48,11 @@ impl LoadedMesh {
         self.welded.to_input_faces(&self.input, values, fallback)
     }
 
+    /// #F welded faces: the connected piece each lies in (< `topology.components`).
+    pub fn face_pieces(&self) -> Vec<usize> {
+        self.welded.mesh.faces.iter().map(|f| self.topology.vertex_component[f[0] as usize] as usize).collect()
+    }
+
     pub fn summary(&self) -> MeshSummary {
         let mesh = &self.welded.mesh;
         MeshSummary {

@@ -85,11 +85,11 @@ fn unit_normal(m: &TriMesh, f: usize) -> [f64; 3] {
 /// sign of each connected piece's enclosed volume, so that concave means concave either way.
 fn outward_signs(mesh: &LoadedMesh) -> Vec<f64> {
     let m = &mesh.welded.mesh;
-    let piece = |f: usize| mesh.topology.vertex_component[m.faces[f][0] as usize] as usize;
+    let piece = mesh.face_pieces();
     let mut volume = vec![0.0; mesh.topology.components];
     for f in 0..m.face_count() {
         let [a, b, c] = m.corners(f);
-        volume[piece(f)] += dot(a, cross(b, c)) / 6.0;
+        volume[piece[f]] += dot(a, cross(b, c)) / 6.0;
     }
-    (0..m.face_count()).map(|f| if volume[piece(f)] < 0.0 { -1.0 } else { 1.0 }).collect()
+    (0..m.face_count()).map(|f| if volume[piece[f]] < 0.0 { -1.0 } else { 1.0 }).collect()
 }

@@ -17,9 +17,9 @@ pub fn small_parts_of_pieces(s: &Segmenter, labels: &[u32], classes: usize) -> D
     let mesh = &s.mesh;
     let lens = lens_faces(mesh);
     let mut held = DMatrix::<f64>::zeros(mesh.topology.components, classes);
-    for (f, face) in mesh.welded.mesh.faces.iter().enumerate() {
+    for (f, piece) in mesh.face_pieces().into_iter().enumerate() {
         if !lens[f] && (labels[f] as usize) < classes {
-            held[(mesh.topology.vertex_component[face[0] as usize] as usize, labels[f] as usize)] += s.areas[f];
+            held[(piece, labels[f] as usize)] += s.areas[f];
         }
     }
     let mut small = DMatrix::from_element(classes, classes, false);

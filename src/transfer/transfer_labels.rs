@@ -186,10 +186,9 @@ impl TransferRule {
 
 /// The share of the surface its largest connected piece holds.
 fn largest_piece_share(s: &Segmenter) -> f64 {
-    let mesh = &s.mesh;
-    let mut area = vec![0.0; mesh.topology.components.max(1)];
-    for (f, face) in mesh.welded.mesh.faces.iter().enumerate() {
-        area[mesh.topology.vertex_component[face[0] as usize] as usize] += s.areas[f];
+    let mut area = vec![0.0; s.mesh.topology.components.max(1)];
+    for (f, piece) in s.mesh.face_pieces().into_iter().enumerate() {
+        area[piece] += s.areas[f];
     }
     area.iter().copied().fold(0.0, f64::max) / area.iter().sum::<f64>().max(f64::MIN_POSITIVE)
 }

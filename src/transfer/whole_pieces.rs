@@ -19,7 +19,7 @@ const HOLDS: f64 = 0.01;
 /// its area carried so, less the next label's), 1 where no piece was made whole.
 pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, p: &mut DMatrix<f64>) -> Vec<f64> {
     let mesh = &target.mesh;
-    let piece: Vec<usize> = mesh.welded.mesh.faces.iter().map(|f| mesh.topology.vertex_component[f[0] as usize] as usize).collect();
+    let piece = mesh.face_pieces();
     let open = |f: usize| !lenses.get(f).copied().unwrap_or(false);
     let mut carried = DMatrix::<f64>::zeros(mesh.topology.components, p.ncols());
     for f in (0..piece.len()).filter(|&f| open(f)) {
