@@ -1,5 +1,6 @@
 //! Rigid alignment with scale: normalise, try every principal-axis frame (signs and axis orders,
-//! mirrors included), refine each with point-to-plane ICP, keep the smallest residual.
+//! mirrors included), refine each with point-to-plane ICP, keep the one that leaves the least
+//! distance both ways (target to template and back).
 
 use crate::mesh::trimesh::{cross, norm, sub};
 use crate::mesh::TriMesh;
@@ -95,13 +96,25 @@ pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
         }
     }
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
-    let (sim, residual) = candidates
+    // The finalists are ranked both ways: a target may lie snugly on a part of the template
+    // (a thin frame turned sideways along another's front) while leaving the rest of it bare.
+    let (sim, residual, _) = candidates
         .iter()
         .take(FINALISTS)
         .map(|&(start, _)| icp(start, &src, &dst, &tree, ICP_ITERATIONS))
-        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, &src, &dst))))
+        .min_by(|a, b| a.2.total_cmp(&b.2))
         .expect("48 candidates were tried");
     (sim, residual / r_dst)
+}
+
+/// RMS distance from the template's samples `dst` to the nearest of the target's `src` moved
+/// by `sim`.
+fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples) -> f64 {
+    let moved: Vec<[f64; 3]> = src.points.iter().map(|p| sim.apply([p.x, p.y, p.z])).collect();
+    let tree = PointIndex::new(&moved);
+    let sum: f64 = dst.points.iter().map(|q| (Vector3::from(moved[tree.nearest([q.x, q.y, q.z])]) - q).norm_squared()).sum();
+    (sum / dst.points.len().max(1) as f64).sqrt()
 }
 
 /// Point-to-plane ICP from `start`; returns the refined transform and its RMS residual.
