@@ -159,6 +159,10 @@ pub enum Command {
         /// `-` to leave it out (real-frames/ against PSB front/temple: 1,0,0,0,-).
         #[arg(long = "as", value_delimiter = ',')]
         score_as: Vec<String>,
+        /// With --templates: turn each model's temple pieces (truth class 0) outward by DEG
+        /// about their hinges (negative: inward) before carrying labels onto it.
+        #[arg(long = "splay-temples", default_value_t = 0.0, allow_negative_numbers = true)]
+        splay: f64,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

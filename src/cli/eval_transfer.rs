@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, class_iou, simulate_correction};
+use crate::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
 use crate::segment::{Method, Segmenter};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
@@ -15,6 +15,9 @@ pub struct EvalTransferArgs<'a> {
     /// Another folder whose models are the templates of every model of `dir`, and per class of
     /// `dir`'s truth the templates' class it is scored as (`None`: left out).
     pub templates: Option<(&'a str, Vec<Option<u32>>)>,
+    /// Degrees each target's temple pieces (truth class 0) are turned outward about their
+    /// hinges before the transfer (0: as they are); needs `templates`.
+    pub splay: f64,
 }
 
 /// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
@@ -33,6 +36,14 @@ struct Model {
 /// confidence below 0.5, against the share of the surface those faces cover.
 pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
     let mut targets = load_models(args.dir, args.truth, io)?;
+    if args.splay != 0.0 {
+        if args.templates.is_none() {
+            return Err("--splay-temples needs --templates: the templates keep their temples as they are".into());
+        }
+        for m in &mut targets {
+            m.segmenter = Segmenter::new(splay_temples(&m.segmenter.mesh, &m.truth, 0, args.splay), &EigsOptions::default());
+        }
+    }
     let templates = match &args.templates {
         Some((dir, classes)) => {
             targets.iter_mut().try_for_each(|m| score_as(m, classes))?;

@@ -5,7 +5,7 @@
 use crate::common::{psb_off, shared};
 use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
-use lunette::evaluate::{area_accuracy, class_iou, simulate_correction};
+use lunette::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
 use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
 use lunette::transfer::{arm_parts, merge_stray_regions, neck_parts, ArmPart, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
@@ -323,39 +323,14 @@ fn a_templates_nose_pads_stay_off_a_front_that_has_none() {
     assert_eq!(pad, 0.0);
 }
 
-/// `s` with each piece mostly of truth label 0 (a temple) turned outward by `degrees` about the
-/// upright axis through its end nearest the front (its hinge).
-fn splay_temples(s: &Segmenter, truth: &[u32], degrees: f64) -> Segmenter {
-    use nalgebra::{Rotation3, Vector3};
-    let view = lunette::mesh::front_view(&s.mesh.welded.mesh);
-    let (pieces, vertex_piece) = (s.mesh.face_pieces(), &s.mesh.topology.vertex_component);
-    let mut temple_share = vec![0.0; s.mesh.topology.components];
-    for f in 0..pieces.len() {
-        temple_share[pieces[f]] += if truth[f] == 0 { s.areas[f] } else { -s.areas[f] };
-    }
-    let mut loaded = s.mesh.clone();
-    let in_view: Vec<Vector3<f64>> = loaded.welded.mesh.positions.iter().map(|&p| view * Vector3::from(p)).collect();
-    for piece in (0..temple_share.len()).filter(|&k| temple_share[k] > 0.0) {
-        let vertices: Vec<usize> = (0..in_view.len()).filter(|&v| vertex_piece[v] as usize == piece).collect();
-        let hinge = vertices.iter().map(|&v| in_view[v]).max_by(|a, b| a.z.total_cmp(&b.z)).unwrap();
-        let outward = if hinge.x < 0.0 { 1.0 } else { -1.0 };
-        let turn = Rotation3::from_axis_angle(&Vector3::y_axis(), outward * degrees.to_radians());
-        for &v in &vertices {
-            let p = view.transpose() * (turn * (in_view[v] - hinge) + hinge);
-            loaded.welded.mesh.positions[v] = [p.x, p.y, p.z];
-        }
-    }
-    Segmenter::new(loaded, &Default::default())
-}
-
 #[test]
 fn a_frame_with_its_temples_splayed_is_aligned_front_to_front() {
-    // Splayed 15° wider, the eyeglasses lay sideways along the plastic sunglasses' front, one
+    // Its temples turned 15° outward, the eyeglasses lay sideways along the plastic sunglasses' front, one
     // temple on it (0.843 right): a thin frame fits snugly onto part of a thick one. The
     // alignment that leaves the least distance both ways is the upright one.
     let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let splayed = splay_temples(&c, &truth, 15.0);
+    let splayed = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &splayed, TransferRule::Auto).unwrap();
     let (accuracy, iou) = (area_accuracy(&got.labels, &truth, &c.areas), class_iou(&got.labels, &truth, &c.areas, 5));
     eprintln!("plastic sunglasses → eyeglasses splayed 15°: {accuracy:.4}, IoU {iou:.3?}");
