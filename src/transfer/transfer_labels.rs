@@ -1,5 +1,5 @@
-use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
-use crate::mesh::{lens_faces, PointIndex};
+use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
 use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
@@ -89,11 +89,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
-            let mut small = DMatrix::from_element(classes, classes, false);
-            for t in templates {
-                small.zip_apply(&small_parts_of_pieces(t.segmenter, t.labels, classes), |a, b| *a |= b);
-            }
-            clear = Some(whole_pieces(target, &lenses, &small, &mut p));
+            clear = Some(whole_target_pieces(templates, classes, target, &lenses, &mut p));
         }
     }
     let carry = start.elapsed().as_secs_f64();
@@ -131,6 +127,18 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     }
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })
+}
+
+/// `whole_pieces` on the target, with what every template says of small parts of pieces and
+/// of labels drawn alike on both sides; returns each face's piece margin (#F).
+fn whole_target_pieces(templates: &[Template], classes: usize, target: &Segmenter, lenses: &[bool], p: &mut DMatrix<f64>) -> Vec<f64> {
+    let mut small = DMatrix::from_element(classes, classes, false);
+    let mut symmetric = vec![true; classes];
+    for t in templates {
+        small.zip_apply(&small_parts_of_pieces(t.segmenter, t.labels, classes), |a, b| *a |= b);
+        symmetric.iter_mut().zip(symmetric_labels(t.segmenter, t.labels, classes)).for_each(|(a, b)| *a &= b);
+    }
+    whole_pieces(target, lenses, &small, &mirror_pieces(&target.mesh, &target.areas), &symmetric, p)
 }
 
 /// `p` (#F×K) with the rows of the faces `drop` marks (#F, or empty for none) zeroed: no label

@@ -14,10 +14,12 @@ const HOLDS: f64 = 0.01;
 /// template's nose pads onto a front that has none). The largest pieces are left alone, and
 /// so is a piece carried partly as a label the templates draw as a small part of pieces of its
 /// most carried label (`small`, K×K: `small_parts_of_pieces`; a bridge on a one-piece front
-/// must not go to the rims).
+/// must not go to the rims). A piece and its mirror image (`mirror`, #P: `mirror_pieces`) vote
+/// together when every label carried onto either is drawn alike on both sides (`symmetric`, K):
+/// a template fitted askew gets one temple right and the other wrong, never both.
 /// Returns #F in [0, 1]: how clearly each face's piece was carried as its label (the share of
 /// its area carried so, less the next label's), 1 where no piece was made whole.
-pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, p: &mut DMatrix<f64>) -> Vec<f64> {
+pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, mirror: &[Option<usize>], symmetric: &[bool], p: &mut DMatrix<f64>) -> Vec<f64> {
     let mesh = &target.mesh;
     let piece = mesh.face_pieces();
     let open = |f: usize| !lenses.get(f).copied().unwrap_or(false);
@@ -27,7 +29,21 @@ pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, 
         row += p.row(f) * target.areas[f];
     }
     let total = carried.sum();
-    let verdicts: Vec<Option<(usize, f64)>> = carried.row_iter().map(|held| verdict(&held.iter().copied().collect::<Vec<_>>(), total, small)).collect();
+    let row = |k: usize| carried.row(k).iter().copied().collect::<Vec<f64>>();
+    let alike = |held: &[f64]| {
+        let sum: f64 = held.iter().sum();
+        held.iter().zip(symmetric).all(|(&a, &s)| s || a < HOLDS * sum)
+    };
+    let verdicts: Vec<Option<(usize, f64)>> = (0..carried.nrows())
+        .map(|k| {
+            let own = row(k);
+            let votes = match mirror.get(k).copied().flatten() {
+                Some(j) if alike(&own) && alike(&row(j)) => own.iter().zip(row(j)).map(|(a, b)| a + b).collect(),
+                _ => own.clone(),
+            };
+            verdict(&votes, own.iter().sum(), total, small)
+        })
+        .collect();
     let mut clear = vec![1.0; piece.len()];
     for f in (0..piece.len()).filter(|&f| open(f)) {
         if let Some((label, margin)) = verdicts[piece[f]] {
@@ -39,11 +55,12 @@ pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, 
     clear
 }
 
-/// The label a piece carried as `held` (area per label) takes, and by what margin (its share less
-/// the next label's); none for a piece too large, empty, or carrying a small part of its winner.
-fn verdict(held: &[f64], total: f64, small: &DMatrix<bool>) -> Option<(usize, f64)> {
+/// The label a piece of area `own` voted for as `held` (area per label) takes, and by what
+/// margin (its share less the next label's); none for a piece too large, empty, or carrying a
+/// small part of its winner.
+fn verdict(held: &[f64], own: f64, total: f64, small: &DMatrix<bool>) -> Option<(usize, f64)> {
     let sum: f64 = held.iter().sum();
-    if sum <= 0.0 || sum > MAX_WHOLE_PIECE * total {
+    if own <= 0.0 || own > MAX_WHOLE_PIECE * total {
         return None;
     }
     let mut shares: Vec<(usize, f64)> = held.iter().map(|&a| a / sum).enumerate().collect();

@@ -286,16 +286,62 @@ fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
     let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
     assert_eq!(got.rule, TransferRule::Aligned);
-    // Real temple (0) against PSB temple (1); front, lens and nose pad against PSB front (0).
-    let (front, temple, lens, hardware) = (0, 1, 2, 4);
+    let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("48 → eyeglasses: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "48 → eyeglasses: {accuracy:.4}");
+    let (front, lens) = (0, 2);
+    assert!((0..truth.len()).filter(|&f| truth[f] == lens).all(|f| got.labels[f] == front), "every lens face is front");
+}
+
+/// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
+/// its `truth`: real temple (0) against PSB temple (1); front, lens and nose pad against PSB
+/// front (0).
+fn psb_front_temple_accuracy(labels: &[u32], truth: &[u32], areas: &[f64]) -> f64 {
+    let (temple, hardware) = (1, 4);
     let (mut right, mut total) = (0.0, 0.0);
     for f in (0..truth.len()).filter(|&f| truth[f] != hardware) {
-        total += c.areas[f];
-        right += if (got.labels[f] == temple) == (truth[f] == 0) { c.areas[f] } else { 0.0 };
+        total += areas[f];
+        right += if (labels[f] == temple) == (truth[f] == 0) { areas[f] } else { 0.0 };
     }
-    eprintln!("48 → eyeglasses: {:.4}", right / total);
-    assert!(right / total >= 0.95, "48 → eyeglasses: {:.4}", right / total);
-    assert!((0..truth.len()).filter(|&f| truth[f] == lens).all(|f| got.labels[f] == front), "every lens face is front");
+    right / total
+}
+
+#[test]
+fn both_temples_take_one_label_when_a_template_fits_askew() {
+    // 47's temples are opened flat; fitted rigidly onto the plastic sunglasses, one temple
+    // piece was carried mostly as temple, the other mostly as front (0.824 right). A piece
+    // and its mirror image vote together.
+    let (a, la) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
+    let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("47 → plastic sunglasses: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "47 → plastic sunglasses: {accuracy:.4}");
+}
+
+#[test]
+fn a_left_temple_labelled_apart_keeps_its_own_label() {
+    // A shop that labels the left temple apart (5) must get two temples of two labels: the
+    // mirror images vote together only for labels drawn alike on both sides.
+    let (a, mut la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (temple, left_temple) = (0, 5);
+    let view = lunette::mesh::front_view(&a.mesh.welded.mesh);
+    for (f, p) in a.mesh.welded.mesh.centroids().into_iter().enumerate() {
+        if la[f] == temple && (view * nalgebra::Vector3::from(p)).x < 0.0 {
+            la[f] = left_temple;
+        }
+    }
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 6, &c, TransferRule::Auto).unwrap();
+    // Each of the target's temple pieces: the label most of it took.
+    let pieces = c.mesh.face_pieces();
+    let mut held = std::collections::BTreeMap::<usize, [f64; 6]>::new();
+    for f in (0..truth.len()).filter(|&f| truth[f] == temple) {
+        held.entry(pieces[f]).or_default()[got.labels[f] as usize] += c.areas[f];
+    }
+    let taken: std::collections::BTreeSet<usize> = held.values().map(|h| (0..6).max_by(|&x, &y| h[x].total_cmp(&h[y])).unwrap()).collect();
+    eprintln!("temple pieces' labels: {taken:?} ({} pieces)", held.len());
+    assert_eq!(taken, [temple as usize, left_temple as usize].into(), "one temple each side");
 }
 
 #[test]
@@ -348,9 +394,9 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
 
 #[test]
 fn a_piece_carried_as_two_labels_alike_is_uncertain() {
-    // The eyeglasses' rims end where sport B307's hinge pieces begin: those pieces are carried
-    // part temple, part front, and made whole the wrong way.
-    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    // The plastic sunglasses' front ends where sport B307's hinge pieces begin: those pieces
+    // are carried part temple, part front, and made whole the wrong way.
+    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let (mut wrong, mut flagged) = (0.0, 0.0);
@@ -359,7 +405,7 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
         flagged += if got.confidence[f] < 0.5 { c.areas[f] } else { 0.0 };
     }
     let total: f64 = c.areas.iter().sum();
-    eprintln!("eyeglasses → sport-b307: {:.4}, {:.2} of the errors below 0.5 confidence", 1.0 - wrong / total, flagged / wrong);
+    eprintln!("plastic sunglasses → sport-b307: {:.4}, {:.2} of the errors below 0.5 confidence", 1.0 - wrong / total, flagged / wrong);
     assert!(wrong > 0.01 * total && flagged >= 0.8 * wrong, "{flagged} of {wrong}");
 }
 

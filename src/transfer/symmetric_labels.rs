@@ -1,0 +1,26 @@
+use crate::mesh::{front_view, PointIndex};
+use crate::segment::Segmenter;
+use nalgebra::Vector3;
+
+/// A label is drawn alike on both sides when this share of its area mirrors onto itself.
+const MIRRORED: f64 = 0.8;
+
+/// K flags: whether each label of a template (`labels`, #F welded faces of `template`, below
+/// `classes`) is drawn alike on both sides of the frame's plane of symmetry (temples, rims), as
+/// opposed to one side's own label (a left temple). A label the template lacks counts as alike.
+pub fn symmetric_labels(template: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
+    let mesh = &template.mesh.welded.mesh;
+    let view = front_view(mesh);
+    let centroids: Vec<Vector3<f64>> = mesh.centroids().into_iter().map(|c| view * Vector3::from(c)).collect();
+    let total: f64 = template.areas.iter().sum();
+    let middle = centroids.iter().zip(&template.areas).map(|(c, a)| c.x * a).sum::<f64>() / total.max(f64::MIN_POSITIVE);
+    let index = PointIndex::new(&centroids.iter().map(|c| [c.x, c.y, c.z]).collect::<Vec<_>>());
+    let (mut area, mut alike) = (vec![0.0; classes], vec![0.0; classes]);
+    for (f, c) in centroids.iter().enumerate() {
+        let mirror = index.nearest([2.0 * middle - c.x, c.y, c.z]);
+        let l = labels[f] as usize;
+        area[l] += template.areas[f];
+        alike[l] += if labels[mirror] == labels[f] { template.areas[f] } else { 0.0 };
+    }
+    (0..classes).map(|l| area[l] == 0.0 || alike[l] >= MIRRORED * area[l]).collect()
+}
