@@ -1,9 +1,12 @@
+use crate::correspond::strided;
 use crate::mesh::{front_view, PointIndex};
 use crate::segment::Segmenter;
 use nalgebra::Vector3;
 
 /// A label is drawn alike on both sides when this share of its area mirrors onto itself.
 const MIRRORED: f64 = 0.8;
+/// Faces whose mirror images are looked up (evenly strided): a share, not every face, is needed.
+const SAMPLED_FACES: usize = 5000;
 
 /// K flags: whether each label of a template (`labels`, #F welded faces of `template`, below
 /// `classes`) is drawn alike on both sides of the frame's plane of symmetry (temples, rims), as
@@ -16,7 +19,8 @@ pub fn symmetric_labels(template: &Segmenter, labels: &[u32], classes: usize) ->
     let middle = centroids.iter().zip(&template.areas).map(|(c, a)| c.x * a).sum::<f64>() / total.max(f64::MIN_POSITIVE);
     let index = PointIndex::new(&centroids.iter().map(|c| [c.x, c.y, c.z]).collect::<Vec<_>>());
     let (mut area, mut alike) = (vec![0.0; classes], vec![0.0; classes]);
-    for (f, c) in centroids.iter().enumerate() {
+    for f in strided(centroids.len(), SAMPLED_FACES) {
+        let c = centroids[f];
         let mirror = index.nearest([2.0 * middle - c.x, c.y, c.z]);
         let l = labels[f] as usize;
         area[l] += template.areas[f];
