@@ -10,7 +10,8 @@ const SAMPLED_FACES: usize = 5000;
 
 /// K flags: whether each label of a template (`labels`, #F welded faces of `template`, below
 /// `classes`) is drawn alike on both sides of the frame's plane of symmetry (temples, rims), as
-/// opposed to one side's own label (a left temple). A label the template lacks counts as alike.
+/// opposed to one side's own label (a left temple). A label no sampled face holds counts as
+/// alike.
 pub fn symmetric_labels(template: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
     let mesh = &template.mesh.welded.mesh;
     let view = front_view(mesh);
