@@ -15,8 +15,9 @@ const HOLDS: f64 = 0.01;
 /// so is a piece carried partly as a label the templates draw as a small part of pieces of its
 /// most carried label (`small`, K×K: `small_parts_of_pieces`; a bridge on a one-piece front
 /// must not go to the rims). A piece and its mirror image (`mirror`, #P: `mirror_pieces`) vote
-/// together when every label carried onto either is drawn alike on both sides (`symmetric`, K):
-/// a template fitted askew gets one temple right and the other wrong, never both.
+/// together when every label carried onto either is drawn alike on both sides (`symmetric`, K),
+/// so a frame's two temples go the same way (a template fitted askew carried one as temple and
+/// the other as front).
 /// Returns #F in [0, 1]: how clearly each face's piece was carried as its label (the share of
 /// its area carried so, less the next label's), 1 where no piece was made whole.
 pub fn whole_pieces(target: &Segmenter, lenses: &[bool], small: &DMatrix<bool>, mirror: &[Option<usize>], symmetric: &[bool], p: &mut DMatrix<f64>) -> Vec<f64> {
