@@ -1,5 +1,5 @@
-use super::{front_view, BoundingBox, LoadedMesh};
-use nalgebra::Vector3;
+use super::{front_view, BoundingBox, LoadedMesh, TriMesh};
+use nalgebra::{Matrix3, Vector3};
 
 /// Pieces this alike in area may be mirror images of each other.
 const AREA_RATIO: f64 = 0.7;
@@ -7,11 +7,11 @@ const AREA_RATIO: f64 = 0.7;
 /// partner's.
 const CENTROID_GAP: f64 = 0.05;
 
-/// #P connected pieces: the piece each one mirrors across the frame's plane of symmetry (its
-/// front view's x = the surface's mean), when the two are each other's nearest of alike area
+/// #P connected pieces: the piece each one mirrors across the frame's plane of symmetry
+/// (`mirror_plane`), when the two are each other's nearest of alike area
 /// and neither lies on the plane; `None` otherwise. `areas`: #F welded-face areas.
 pub fn mirror_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<Option<usize>> {
-    let view = front_view(&mesh.welded.mesh);
+    let (view, middle) = mirror_plane(&mesh.welded.mesh, areas);
     let pieces = mesh.face_pieces();
     let n = mesh.topology.components;
     let (mut area, mut moment) = (vec![0.0; n], vec![Vector3::zeros(); n]);
@@ -19,7 +19,6 @@ pub fn mirror_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<Option<usize>> {
         area[pieces[f]] += areas[f];
         moment[pieces[f]] += view * Vector3::from(c) * areas[f];
     }
-    let middle = moment.iter().sum::<Vector3<f64>>().x / area.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let centre: Vec<Vector3<f64>> = (0..n).map(|k| moment[k] / area[k].max(f64::MIN_POSITIVE)).collect();
     let reach = CENTROID_GAP * BoundingBox::of(&mesh.welded.mesh.positions).map_or(0.0, |b| b.diagonal());
     let partner = |k: usize| {
@@ -33,4 +32,13 @@ pub fn mirror_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<Option<usize>> {
     };
     let nearest: Vec<Option<usize>> = (0..n).map(partner).collect();
     (0..n).map(|k| nearest[k].filter(|&j| nearest[j] == Some(k) && (centre[k].x - middle).abs() > reach)).collect()
+}
+
+/// A frame's plane of symmetry: its front view (rows: x, y, z in model coordinates) and the
+/// view's x the plane lies at, the surface's area-weighted mean. `areas`: #F face areas.
+pub fn mirror_plane(mesh: &TriMesh, areas: &[f64]) -> (Matrix3<f64>, f64) {
+    let view = front_view(mesh);
+    let centroids = mesh.centroids();
+    let x: f64 = centroids.iter().zip(areas).map(|(&c, a)| (view * Vector3::from(c)).x * a).sum();
+    (view, x / areas.iter().sum::<f64>().max(f64::MIN_POSITIVE))
 }

@@ -27,7 +27,7 @@ pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use front_view::front_view;
 pub use lens_faces::lens_faces;
 pub use load::{load_mesh, LoadedMesh, MeshSummary};
-pub use mirror_pieces::mirror_pieces;
+pub use mirror_pieces::{mirror_pieces, mirror_plane};
 pub use parts::{part_of_faces, see_through_faces, Part};
 pub use point_index::PointIndex;
 pub use read::{read_mesh, MeshFormat, ReadOptions};

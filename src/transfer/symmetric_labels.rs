@@ -1,5 +1,5 @@
 use crate::correspond::strided;
-use crate::mesh::{front_view, PointIndex};
+use crate::mesh::{mirror_plane, PointIndex};
 use crate::segment::Segmenter;
 use nalgebra::Vector3;
 
@@ -14,10 +14,8 @@ const SAMPLED_FACES: usize = 5000;
 /// alike.
 pub fn symmetric_labels(template: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
     let mesh = &template.mesh.welded.mesh;
-    let view = front_view(mesh);
+    let (view, middle) = mirror_plane(mesh, &template.areas);
     let centroids: Vec<Vector3<f64>> = mesh.centroids().into_iter().map(|c| view * Vector3::from(c)).collect();
-    let total: f64 = template.areas.iter().sum();
-    let middle = centroids.iter().zip(&template.areas).map(|(c, a)| c.x * a).sum::<f64>() / total.max(f64::MIN_POSITIVE);
     let index = PointIndex::new(&centroids.iter().map(|c| [c.x, c.y, c.z]).collect::<Vec<_>>());
     let (mut area, mut alike) = (vec![0.0; classes], vec![0.0; classes]);
     for f in strided(centroids.len(), SAMPLED_FACES) {
