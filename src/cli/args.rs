@@ -163,6 +163,10 @@ pub enum Command {
         /// about their hinges (negative: inward) before carrying labels onto it.
         #[arg(long = "splay-temples", default_value_t = 0.0, allow_negative_numbers = true)]
         splay: f64,
+        /// Clear every model's see-through marks (glTF blended or transmissive materials), as
+        /// in files whose lenses are drawn opaque.
+        #[arg(long = "opaque-lenses")]
+        opaque_lenses: bool,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

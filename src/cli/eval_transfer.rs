@@ -15,9 +15,17 @@ pub struct EvalTransferArgs<'a> {
     /// Another folder whose models are the templates of every model of `dir`, and per class of
     /// `dir`'s truth the templates' class it is scored as (`None`: left out).
     pub templates: Option<(&'a str, Vec<Option<u32>>)>,
+    pub altered: Alterations,
+}
+
+/// How the models are changed before the transfer, to measure frames as a shop may receive them.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Alterations {
     /// Degrees each target's temple pieces (truth class 0) are turned outward about their
-    /// hinges before the transfer (0: as they are); needs `templates`.
+    /// hinges (0: as they are); needs `templates`.
     pub splay: f64,
+    /// Every model's see-through marks cleared (lenses drawn opaque).
+    pub opaque_lenses: bool,
 }
 
 /// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
@@ -35,19 +43,20 @@ struct Model {
 /// mean IoU of each class, and the share of the errors (by area) that fall on faces of
 /// confidence below 0.5, against the share of the surface those faces cover.
 pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
-    let mut targets = load_models(args.dir, args.truth, io)?;
-    if args.splay != 0.0 {
+    let opaque = args.altered.opaque_lenses;
+    let mut targets = load_models(args.dir, args.truth, opaque, io)?;
+    if args.altered.splay != 0.0 {
         if args.templates.is_none() {
             return Err("--splay-temples needs --templates: the templates keep their temples as they are".into());
         }
         for m in &mut targets {
-            m.segmenter = Segmenter::new(splay_temples(&m.segmenter.mesh, &m.truth, 0, args.splay), &EigsOptions::default());
+            m.segmenter = Segmenter::new(splay_temples(&m.segmenter.mesh, &m.truth, 0, args.altered.splay), &EigsOptions::default());
         }
     }
     let templates = match &args.templates {
         Some((dir, classes)) => {
             targets.iter_mut().try_for_each(|m| score_as(m, classes))?;
-            Some(load_models(dir, args.truth, io)?)
+            Some(load_models(dir, args.truth, opaque, io)?)
         }
         None => None,
     };
@@ -99,7 +108,7 @@ fn score_as(m: &mut Model, classes: &[Option<u32>]) -> Result<(), String> {
     Ok(())
 }
 
-fn load_models(dir: &str, truth: &str, io: &mut dyn Io) -> Result<Vec<Model>, String> {
+fn load_models(dir: &str, truth: &str, opaque: bool, io: &mut dyn Io) -> Result<Vec<Model>, String> {
     let entries = io.list_dir(dir)?;
     // Two layouts: PSB's (off/ID.off, TRUTH/ID.lab) and one folder per frame (ID/scene.gltf
     // with its buffers and ID/truth.seg, as real-frames/ holds them).
@@ -121,7 +130,10 @@ fn load_models(dir: &str, truth: &str, io: &mut dyn Io) -> Result<Vec<Model>, St
         } else {
             (format!("{dir}/{id}/scene.gltf"), format!("{dir}/{id}/truth.seg"))
         };
-        let mesh = load_mesh_file(&mesh_path, io)?;
+        let mut mesh = load_mesh_file(&mesh_path, io)?;
+        if opaque {
+            mesh.parts.iter_mut().for_each(|p| p.see_through = false);
+        }
         let segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let truth = read_labels(&segmenter, &truth_path, io)?;
         let weights = segmenter.areas.clone();

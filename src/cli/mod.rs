@@ -42,8 +42,9 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
         Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
-        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay } => {
-            eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), splay, io)
+        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses } => {
+            let altered = eval_transfer::Alterations { splay, opaque_lenses };
+            eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
         }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
         Command::Generate { resolution, temples, out, labels_out } => {
@@ -112,14 +113,14 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
 }
 
 #[allow(clippy::too_many_arguments)]
-fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, corrections: usize, templates: Option<(&str, Vec<String>)>, splay: f64, io: &mut dyn Io) -> Result<(), String> {
+fn eval_transfer_command(dir: &str, truth: &str, rules: &[String], verbose: bool, corrections: usize, templates: Option<(&str, Vec<String>)>, altered: eval_transfer::Alterations, io: &mut dyn Io) -> Result<(), String> {
     let rules: Vec<crate::transfer::TransferRule> = rules.iter().map(|r| r.parse()).collect::<Result<_, String>>()?;
     let templates = match templates {
         Some((_, classes)) if classes.is_empty() => return Err("--templates needs --as: per class of the folder's truth, the templates' class or -".into()),
         Some((t, classes)) => Some((t, classes.iter().map(|c| score_class(c)).collect::<Result<_, _>>()?)),
         None => None,
     };
-    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose, corrections, templates, splay }, io)
+    eval_transfer::run(&eval_transfer::EvalTransferArgs { dir, truth, rules: &rules, verbose, corrections, templates, altered }, io)
 }
 
 /// One entry of `--as`: a class number, or `-` for none.

@@ -2,6 +2,7 @@
 
 mod error;
 mod external;
+mod filled_share;
 mod front_view;
 mod gltf;
 mod lens_faces;
@@ -9,9 +10,11 @@ mod load;
 mod mirror_pieces;
 mod obj;
 mod off;
+mod opaque_lens;
 mod parts;
 mod ply;
 mod point_index;
+mod principal_spreads;
 mod read;
 mod stl;
 mod text;

@@ -355,6 +355,46 @@ fn a_see_through_temple_tip_is_no_lens() {
     assert_eq!(area(&|f| lens[f] != (truth[f] == 2)), 0.0, "lens faces are exactly the true lenses");
 }
 
+/// `s` as a file whose lenses are drawn opaque: its see-through marks cleared.
+fn opaque(mut s: Segmenter) -> Segmenter {
+    s.mesh.parts.iter_mut().for_each(|p| p.see_through = false);
+    s
+}
+
+#[test]
+fn lenses_drawn_opaque_are_found_by_their_shape() {
+    let frames = [
+        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
+        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+    ];
+    for (s, truth) in frames {
+        let s = opaque(s);
+        let lens = lunette::mesh::lens_faces(&s.mesh);
+        let wrong: f64 = (0..truth.len()).filter(|&f| lens[f] != (truth[f] == 2)).map(|f| s.areas[f]).sum();
+        eprintln!("{}: lens faces not the true lenses on {:.4} of the surface", s.mesh.name, wrong / s.areas.iter().sum::<f64>());
+        assert_eq!(wrong, 0.0, "{}: lens faces are exactly the true lenses", s.mesh.name);
+    }
+    for id in 41..=50 {
+        let s = Segmenter::new(crate::common::load("m.off", psb_off(id)), &Default::default());
+        assert!(!lunette::mesh::lens_faces(&s.mesh).contains(&true), "PSB {id} is one piece: no lens of its own");
+    }
+}
+
+#[test]
+fn a_frame_with_opaque_lenses_transfers_as_one_with_see_through_lenses() {
+    // With the marks cleared, the lenses were carried as front (0.238 right).
+    let (a, la) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (a, c) = (opaque(a), opaque(c));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    let lens = class_iou(&got.labels, &truth, &c.areas, 5)[2].unwrap();
+    eprintln!("sport-b307 → eyeglasses, lenses opaque: {:?} {accuracy:.4}, lens IoU {lens:.3}", got.rule);
+    assert_eq!(got.rule, TransferRule::Copy, "both frames' lenses found");
+    assert!(accuracy >= 0.95 && lens >= 0.99, "{accuracy}, lens IoU {lens}");
+}
+
 #[test]
 fn a_templates_nose_pads_stay_off_a_front_that_has_none() {
     // The eyeglasses' pads are pieces of their own behind its bridge; a rigid copy put them
