@@ -3,6 +3,7 @@
 
 mod align;
 mod arm_parts;
+mod arm_pieces;
 mod carried_seeds;
 mod carry_seeds;
 mod neck_cut;
@@ -17,6 +18,7 @@ mod whole_pieces;
 
 pub use align::{align, Similarity};
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
+pub use arm_pieces::{arm_pieces, temple_piece_labels};
 pub use carried_seeds::carried_seeds;
 pub use carry_seeds::{transfer_seeds, TransferRule};
 pub use neck_cut::{neck_cut, NeckCut};

@@ -1,4 +1,4 @@
-use super::{align, arm_parts, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -84,8 +84,10 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         place_necks(target, &mut p, &merge_neck_parts(&parts));
         // After the arms and necks, so that each lens keeps the one label it is given (pieces
         // are made whole around the lenses).
-        whole_lenses(target, &lenses, &arms.iter().map(|a| a.label).collect::<Vec<_>>(), &mut p);
+        let arm_labels: Vec<u32> = arms.iter().map(|a| a.label).collect();
+        whole_lenses(target, &lenses, &arm_labels, &mut p);
         if rigid {
+            arm_pieces(target, &temple_labels(templates, classes, &arm_labels), &mut p);
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
@@ -139,6 +141,16 @@ fn whole_target_pieces(templates: &[Template], classes: usize, target: &Segmente
         symmetric.iter_mut().zip(symmetric_labels(t.segmenter, t.labels, classes)).for_each(|(a, b)| *a &= b);
     }
     whole_pieces(target, lenses, &small, &mirror_pieces(&target.mesh, &target.areas), &symmetric, p)
+}
+
+/// The labels the templates give their temples: their arm labels (`arm_parts`, found on
+/// frames in one piece) and what their pieces shaped as temples hold (`temple_piece_labels`).
+fn temple_labels(templates: &[Template], classes: usize, arms: &[u32]) -> Vec<u32> {
+    let mut labels = arms.to_vec();
+    templates.iter().for_each(|t| labels.extend(temple_piece_labels(t.segmenter, t.labels, classes)));
+    labels.sort_unstable();
+    labels.dedup();
+    labels
 }
 
 /// `p` (#F×K) with the rows of the faces `drop` marks (#F, or empty for none) zeroed: no label

@@ -320,6 +320,36 @@ fn both_temples_take_one_label_when_a_template_fits_askew() {
 }
 
 #[test]
+fn a_piece_shaped_as_a_temple_takes_a_temple_label() {
+    // 47's flat temples fitted askew onto the eyeglasses' straight wire temples carried both as
+    // front (0.805 right).
+    let (a, la) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
+    let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("47 → eyeglasses: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "47 → eyeglasses: {accuracy:.4}");
+}
+
+#[test]
+fn temple_pieces_are_the_long_thin_pieces_going_back() {
+    let frames = [
+        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
+        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+    ];
+    for (s, truth) in frames {
+        let temple = lunette::mesh::temple_pieces(&s.mesh, &s.areas);
+        let piece = s.mesh.face_pieces();
+        let wrong: f64 = (0..truth.len()).filter(|&f| temple[piece[f]] != (truth[f] == 0)).map(|f| s.areas[f]).sum();
+        assert_eq!(wrong, 0.0, "{}: the temple pieces are the true temples", s.mesh.name);
+    }
+    // Temples folded across the front run along it, not back.
+    let (s, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let folded = Segmenter::new(splay_temples(&s.mesh, &truth, 0, -80.0), &Default::default());
+    assert!(!lunette::mesh::temple_pieces(&folded.mesh, &folded.areas).contains(&true));
+}
+
+#[test]
 fn a_left_temple_labelled_apart_keeps_its_own_label() {
     // A shop that labels the left temple apart (5) must get two temples of two labels: the
     // mirror images vote together only for labels drawn alike on both sides.
