@@ -1,14 +1,16 @@
 use super::FaceGraph;
 use crate::mesh::PointIndex;
 use nalgebra::DMatrix;
-use std::collections::VecDeque;
+use std::collections::{HashMap, VecDeque};
 
 /// Gives every face no walk reached (its row of `p`, #F×K label probabilities, all zero) a
 /// label: that of the nearest reached face across the face graph, for faces the walk's
 /// probabilities underflowed on (behind strong creases); else, for a piece with no seed and no
-/// link to one, that of the nearest labelled face by centroid, so that no piece takes a label
-/// by accident. Returns how many faces were labelled that way.
-pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph) -> usize {
+/// link to one, one label for all of them in each connected piece (`pieces`, #F) — the one
+/// their nearest labelled faces by centroid give most of their area (`areas`, #F) — so that no
+/// piece takes a label by accident and none is split between two (a temple half front where it
+/// nears the hinge). Returns how many faces were labelled that way.
+pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], pieces: &[usize]) -> usize {
     let mut label: Vec<Option<usize>> = (0..p.nrows()).map(|f| (p.row(f).sum() > UNREACHED).then(|| most_probable(p, f))).collect();
     let unreached = label.iter().filter(|l| l.is_none()).count();
     if unreached == 0 || unreached == label.len() {
@@ -18,10 +20,16 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph) -> usize {
     let labelled: Vec<usize> = (0..label.len()).filter(|&f| label[f].is_some()).collect();
     if labelled.len() < label.len() {
         let tree = PointIndex::new(&labelled.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
-        for f in 0..label.len() {
-            if label[f].is_none() {
-                label[f] = label[labelled[tree.nearest(graph.centroids[f])]];
-            }
+        // Each face's nearest labelled face votes with its area: the piece is one part.
+        let group = unreached_groups(graph, &label, pieces);
+        let mut votes = HashMap::<usize, Vec<f64>>::new();
+        for f in (0..label.len()).filter(|&f| label[f].is_none()) {
+            let nearest = label[labelled[tree.nearest(graph.centroids[f])]].unwrap_or(0);
+            votes.entry(group[f]).or_insert_with(|| vec![0.0; p.ncols()])[nearest] += areas[f];
+        }
+        let most: HashMap<usize, usize> = votes.into_iter().map(|(k, v)| (k, (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0))).collect();
+        for (f, l) in label.iter_mut().enumerate().filter(|(_, l)| l.is_none()) {
+            *l = most.get(&group[f]).copied();
         }
     }
     for f in 0..label.len() {
@@ -46,6 +54,35 @@ fn spread_over_graph(graph: &FaceGraph, label: &mut [Option<usize>]) {
             }
         }
     }
+}
+
+/// #F: which faces still without a label vote together — all of a piece none of whose faces
+/// has a label (`pieces`, #F), else each connected set of them across the face graph (a
+/// piece's sheets that no walk reached may be parts of their own).
+fn unreached_groups(graph: &FaceGraph, label: &[Option<usize>], pieces: &[usize]) -> Vec<usize> {
+    let count = pieces.iter().max().map_or(0, |&k| k + 1);
+    let mut reached = vec![false; count];
+    (0..label.len()).filter(|&f| label[f].is_some()).for_each(|f| reached[pieces[f]] = true);
+    let mut group: Vec<usize> = pieces.to_vec();
+    let mut next = count;
+    for start in (0..label.len()).filter(|&f| label[f].is_none() && reached[pieces[f]]) {
+        if group[start] >= count {
+            continue;
+        }
+        group[start] = next;
+        let mut stack = vec![start];
+        while let Some(f) = stack.pop() {
+            for &(g, _) in &graph.neighbours[f] {
+                let g = g as usize;
+                if label[g].is_none() && group[g] < count {
+                    group[g] = next;
+                    stack.push(g);
+                }
+            }
+        }
+        next += 1;
+    }
+    group
 }
 
 fn most_probable(p: &DMatrix<f64>, f: usize) -> usize {

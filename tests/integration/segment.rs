@@ -175,11 +175,27 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
         let (ten, three) = (score(s, truth, 10, 3, Method::Default), score(s, truth, 3, 1, Method::Default));
         eprintln!("{name}: {ten:.4} / {three:.4}");
         // sport-b307's lens is welded to its front: the file's parts, not a crease, divide them.
-        assert!(ten >= 0.94 && three >= 0.87, "{name}: {ten} / {three}");
+        assert!(ten >= 0.94 && three >= 0.92, "{name}: {ten} / {three}");
         (ten_sum, three_sum) = (ten_sum + ten, three_sum + three);
     }
     let (ten, three) = (ten_sum / 3.0, three_sum / 3.0);
-    assert!(ten >= 0.975 && three >= 0.955, "mean {ten} / {three}");
+    assert!(ten >= 0.975 && three >= 0.97, "mean {ten} / {three}");
+}
+
+#[test]
+fn a_piece_no_seed_reaches_takes_one_label() {
+    // At 3 seeds per part, none lands on one of sport-b307's temples: its faces took the label
+    // of their nearest labelled faces, front near the hinge and temple beyond (a third front).
+    let (s, truth) = real_frame(shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 3, 1);
+    let labels = s.segment(&seeds, 5, Method::Default).unwrap();
+    let piece = s.mesh.face_pieces();
+    let seeded: std::collections::BTreeSet<usize> = seeds.iter().map(|&(f, _)| piece[f]).collect();
+    let temple_pieces: std::collections::BTreeSet<usize> = (0..truth.len()).filter(|&f| truth[f] == 0).map(|f| piece[f]).collect();
+    let unseeded_temple = temple_pieces.iter().copied().find(|k| !seeded.contains(k) && (0..truth.len()).filter(|&f| piece[f] == *k).map(|f| s.areas[f]).sum::<f64>() > 0.1 * s.areas.iter().sum::<f64>());
+    let k = unseeded_temple.expect("a temple with no seed");
+    let taken: std::collections::BTreeSet<u32> = (0..truth.len()).filter(|&f| piece[f] == k).map(|f| labels[f]).collect();
+    assert_eq!(taken, [0].into(), "the temple no seed reached is one part, a temple");
 }
 
 #[test]
@@ -287,6 +303,6 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
     let neighbours = vec![vec![(1, 1.0)], vec![(0, 1.0)], vec![], vec![]];
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
-    assert_eq!(label_unreached(&mut p, &graph), 2);
+    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], &[0, 0, 1, 2]), 2);
     assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
 }
