@@ -51,6 +51,14 @@ pub fn front_view(mesh: &TriMesh) -> Matrix3<f64> {
     Matrix3::from_rows(&[x.transpose(), y.transpose(), z.transpose()])
 }
 
+/// The extent of `mesh` along the x (width) of `view` (from `front_view`): the frame's width.
+pub(crate) fn width_across(mesh: &TriMesh, view: &Matrix3<f64>) -> f64 {
+    let across = view.row(0).transpose();
+    let xs = mesh.positions.iter().map(|&p| Vector3::from(p).dot(&across));
+    let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    (hi - lo).max(0.0)
+}
+
 /// A face's area and centroid.
 struct FaceSample {
     area: f64,

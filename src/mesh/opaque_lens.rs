@@ -1,5 +1,6 @@
 use super::filled_share::filled_share;
 use super::principal_spreads::principal_spreads;
+use super::front_view::width_across;
 use super::{front_view, LoadedMesh};
 use nalgebra::Vector3;
 
@@ -35,10 +36,8 @@ impl<'a> OpaqueLens<'a> {
     /// For `mesh`, with its #F welded faces' `areas` and `centroids`.
     pub fn new(mesh: &'a LoadedMesh, areas: &'a [f64], centroids: &'a [[f64; 3]]) -> Self {
         let view = front_view(&mesh.welded.mesh);
-        let across = view.row(0).transpose();
-        let xs = mesh.welded.mesh.positions.iter().map(|&p| Vector3::from(p).dot(&across));
-        let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
-        OpaqueLens { mesh, areas, centroids, depth: view.row(2).transpose(), width: (hi - lo).max(0.0) }
+        let width = width_across(&mesh.welded.mesh, &view);
+        OpaqueLens { mesh, areas, centroids, depth: view.row(2).transpose(), width }
     }
 
     /// Whether the welded faces `region` are shaped and placed as a lens.

@@ -1,6 +1,6 @@
 use super::principal_spreads::principal_spreads;
+use super::front_view::width_across;
 use super::{front_view, LoadedMesh};
-use nalgebra::Vector3;
 
 /// A temple is thin: its second principal spread at most this share of its first (the shared
 /// real frames' temples 0.11–0.13; their fronts, lenses and hinges 0.33 and over) ...
@@ -20,10 +20,7 @@ const MOST_SHARE: f64 = 0.5;
 pub fn temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let view = front_view(m);
-    let (across, depth) = (view.row(0).transpose(), view.row(2).transpose());
-    let xs = m.positions.iter().map(|&p| Vector3::from(p).dot(&across));
-    let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
-    let width = hi - lo;
+    let (width, depth) = (width_across(m, &view), view.row(2).transpose());
     let centroids = m.centroids();
     let total: f64 = areas.iter().sum();
     let mut faces = vec![Vec::new(); mesh.topology.components];
