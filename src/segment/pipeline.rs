@@ -193,7 +193,7 @@ impl Segmenter {
     /// graph cut (`fixed` faces keep their label), seedless islands merged.
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
-        label_unreached(&mut p, &self.graph, &self.areas, &self.mesh.face_pieces());
+        label_unreached(&mut p, &self.graph, &self.areas, || self.mesh.face_pieces());
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);

@@ -6,11 +6,11 @@ use std::collections::{HashMap, VecDeque};
 /// Gives every face no walk reached (its row of `p`, #F×K label probabilities, all zero) a
 /// label: that of the nearest reached face across the face graph, for faces the walk's
 /// probabilities underflowed on (behind strong creases); else, for a piece with no seed and no
-/// link to one, one label for all of them in each connected piece (`pieces`, #F) — the one
-/// their nearest labelled faces by centroid give most of their area (`areas`, #F) — so that no
-/// piece takes a label by accident and none is split between two (a temple half front where it
-/// nears the hinge). Returns how many faces were labelled that way.
-pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], pieces: &[usize]) -> usize {
+/// link to one, one label for all of them in each connected piece (`pieces()`, #F, asked for
+/// only then) — the one their nearest labelled faces by centroid give most of their area
+/// (`areas`, #F) — so that no piece takes a label by accident and none is split between two (a
+/// temple half front where it nears the hinge). Returns how many faces were labelled that way.
+pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], pieces: impl FnOnce() -> Vec<usize>) -> usize {
     let mut label: Vec<Option<usize>> = (0..p.nrows()).map(|f| (p.row(f).sum() > UNREACHED).then(|| most_probable(p, f))).collect();
     let unreached = label.iter().filter(|l| l.is_none()).count();
     if unreached == 0 || unreached == label.len() {
@@ -21,7 +21,7 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], p
     if labelled.len() < label.len() {
         let tree = PointIndex::new(&labelled.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
         // Each face's nearest labelled face votes with its area: the piece is one part.
-        let group = unreached_groups(graph, &label, pieces);
+        let group = unreached_groups(graph, &label, &pieces());
         let mut votes = HashMap::<usize, Vec<f64>>::new();
         for f in (0..label.len()).filter(|&f| label[f].is_none()) {
             let nearest = label[labelled[tree.nearest(graph.centroids[f])]].unwrap_or(0);

@@ -303,6 +303,6 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
     let neighbours = vec![vec![(1, 1.0)], vec![(0, 1.0)], vec![], vec![]];
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
-    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], &[0, 0, 1, 2]), 2);
+    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], || vec![0, 0, 1, 2]), 2);
     assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
 }
