@@ -167,6 +167,10 @@ pub enum Command {
         /// in files whose lenses are drawn opaque.
         #[arg(long = "opaque-lenses")]
         opaque_lenses: bool,
+        /// Mirror, turn and scale every target (×1000) before carrying labels onto it, as
+        /// another file of the same frame may hold it.
+        #[arg(long)]
+        posed: bool,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
+use crate::evaluate::{area_accuracy, class_iou, pose_mesh, simulate_correction, splay_temples};
 use crate::segment::{Method, Segmenter};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
@@ -26,6 +26,8 @@ pub struct Alterations {
     pub splay: f64,
     /// Every model's see-through marks cleared (lenses drawn opaque).
     pub opaque_lenses: bool,
+    /// Every target mirrored, turned and scaled (`pose_mesh`) after any splay.
+    pub posed: bool,
 }
 
 /// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
@@ -51,6 +53,11 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
         }
         for m in &mut targets {
             m.segmenter = Segmenter::new(splay_temples(&m.segmenter.mesh, &m.truth, 0, args.altered.splay), &EigsOptions::default());
+        }
+    }
+    if args.altered.posed {
+        for m in &mut targets {
+            m.segmenter = Segmenter::new(pose_mesh(&m.segmenter.mesh), &EigsOptions::default());
         }
     }
     let templates = match &args.templates {

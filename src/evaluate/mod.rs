@@ -1,9 +1,10 @@
 //! Scoring segmentations: the simulated careful user (seeds, and the clicks that correct a result), area accuracy, agreement between two
-//! segmentations with their labels matched, and a frame's temples opened otherwise.
+//! segmentations with their labels matched, a frame's temples opened otherwise, and a frame turned, mirrored and scaled.
 
 mod accuracy;
 mod class_iou;
 mod matched_agreement;
+mod pose_mesh;
 mod simulate_correction;
 mod simulate_seeds;
 mod splay_temples;
@@ -11,6 +12,7 @@ mod splay_temples;
 pub use accuracy::area_accuracy;
 pub use class_iou::class_iou;
 pub use matched_agreement::matched_agreement;
+pub use pose_mesh::pose_mesh;
 pub use simulate_correction::simulate_correction;
 pub use simulate_seeds::simulate_seeds;
 pub use splay_temples::splay_temples;
