@@ -5,6 +5,7 @@ mod external;
 mod filled_share;
 mod front_view;
 mod gltf;
+mod hinge_sides;
 mod lens_faces;
 mod load;
 mod mirror_pieces;
@@ -26,6 +27,7 @@ mod write_glb;
 mod write_off;
 mod write_zip;
 
+pub use hinge_sides::{hinge_sides, HingeSide};
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use front_view::front_view;

@@ -87,7 +87,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         let arm_labels: Vec<u32> = arms.iter().map(|a| a.label).collect();
         whole_lenses(target, &lenses, &arm_labels, &mut p);
         if rigid {
-            arm_pieces(target, &temple_labels(templates, classes, &arm_labels), &mut p);
+            arm_pieces(target, &lenses, &temple_labels(templates, classes, &arm_labels), &mut p);
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());

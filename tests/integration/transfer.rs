@@ -350,6 +350,62 @@ fn temple_pieces_are_the_long_thin_pieces_going_back() {
 }
 
 #[test]
+fn pieces_ahead_of_the_hinges_are_front_and_well_behind_them_temple() {
+    // Sport B307's end pieces (the front's hinge blocks) straddle its temples' front ends; its
+    // rubber temple tips are pieces of their own far behind them.
+    use lunette::mesh::{hinge_sides, temple_pieces, HingeSide};
+    let frames = [
+        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
+        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+    ];
+    let temple = 0;
+    for (s, truth) in &frames {
+        let side = hinge_sides(&s.mesh, &s.areas, &temple_pieces(&s.mesh, &s.areas));
+        let piece = s.mesh.face_pieces();
+        let area_where = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| s.areas[f]).sum::<f64>();
+        let temple_ahead = area_where(&|f| side[piece[f]] == HingeSide::Ahead && truth[f] == temple);
+        let front_behind = area_where(&|f| side[piece[f]] == HingeSide::Behind && truth[f] != temple);
+        let behind = area_where(&|f| side[piece[f]] == HingeSide::Behind);
+        eprintln!("{}: behind the hinges {behind:.4}", s.mesh.name);
+        assert_eq!((temple_ahead, front_behind), (0.0, 0.0), "{}: no temple ahead of the hinges, nothing else well behind", s.mesh.name);
+    }
+    let (sport, truth) = &frames[2];
+    let (side, piece) = (hinge_sides(&sport.mesh, &sport.areas, &temple_pieces(&sport.mesh, &sport.areas)), sport.mesh.face_pieces());
+    let ahead: f64 = (0..truth.len()).filter(|&f| side[piece[f]] == HingeSide::Ahead).map(|f| sport.areas[f]).sum();
+    let front: f64 = (0..truth.len()).filter(|&f| truth[f] != temple).map(|f| sport.areas[f]).sum();
+    assert!(ahead >= 0.999 * front, "sport B307: all its front ahead of the hinges ({ahead} of {front})");
+    assert!((0..truth.len()).any(|f| side[piece[f]] == HingeSide::Behind), "sport B307: its temple tips behind");
+}
+
+#[test]
+fn nothing_ahead_of_a_hinge_is_carried_as_temple() {
+    // The plastic sunglasses' temples begin where sport B307's end pieces do: copied rigidly,
+    // those pieces were carried part temple, part front, and made whole as temple (0.9424).
+    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("plastic sunglasses → sport-b307: {accuracy:.4}");
+    assert!(accuracy >= 0.99, "plastic sunglasses → sport-b307: {accuracy:.4}");
+}
+
+#[test]
+fn a_real_frame_turned_mirrored_and_scaled_transfers_as_it_is() {
+    // PSB 46's temples open flat: its rigid fit onto any real frame is poor, and onto the
+    // plastic sunglasses turned and mirrored it carried much of the front as temple (0.539).
+    let (a, la) = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let posed = Segmenter::new(lunette::evaluate::pose_mesh(&c.mesh), &Default::default());
+    for (name, target) in [("as it is", &c), ("posed", &posed)] {
+        let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, target, TransferRule::Auto).unwrap();
+        let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &target.areas);
+        eprintln!("46 → plastic sunglasses {name}: {accuracy:.4}");
+        assert!(accuracy >= 0.95, "46 → plastic sunglasses {name}: {accuracy:.4}");
+    }
+}
+
+#[test]
 fn a_left_temple_labelled_apart_keeps_its_own_label() {
     // A shop that labels the left temple apart (5) must get two temples of two labels: the
     // mirror images vote together only for labels drawn alike on both sides.
@@ -464,19 +520,26 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
 
 #[test]
 fn a_piece_carried_as_two_labels_alike_is_uncertain() {
-    // The plastic sunglasses' front ends where sport B307's hinge pieces begin: those pieces
-    // are carried part temple, part front, and made whole the wrong way.
+    // Sport B307 with its temples turned 15° outward: its end pieces, where the plastic
+    // sunglasses' hinges are, are carried part hardware, part front, and made whole the wrong
+    // way.
     let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let c = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
-    let (mut wrong, mut flagged) = (0.0, 0.0);
-    for f in (0..truth.len()).filter(|&f| got.labels[f] != truth[f]) {
-        wrong += c.areas[f];
-        flagged += if got.confidence[f] < 0.5 { c.areas[f] } else { 0.0 };
-    }
-    let total: f64 = c.areas.iter().sum();
-    eprintln!("plastic sunglasses → sport-b307: {:.4}, {:.2} of the errors below 0.5 confidence", 1.0 - wrong / total, flagged / wrong);
-    assert!(wrong > 0.01 * total && flagged >= 0.8 * wrong, "{flagged} of {wrong}");
+    let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
+    eprintln!("plastic sunglasses → sport-b307 splayed: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
+    assert!(wrong > 0.01 && flagged >= 0.8, "{flagged} of {wrong}");
+}
+
+/// The share of the surface `labels` (#F) get wrong against `truth`, the share of that below 0.5
+/// `confidence`, and the share of the surface below it.
+fn error_shares(labels: &[u32], confidence: &[f64], truth: &[u32], areas: &[f64]) -> (f64, f64, f64) {
+    let total: f64 = areas.iter().sum();
+    let share = |keep: &dyn Fn(usize) -> bool| (0..areas.len()).filter(|&f| keep(f)).map(|f| areas[f]).sum::<f64>() / total;
+    let wrong = share(&|f| labels[f] != truth[f]);
+    let flagged = share(&|f| labels[f] != truth[f] && confidence[f] < 0.5);
+    (wrong, flagged / wrong.max(f64::MIN_POSITIVE), share(&|f| confidence[f] < 0.5))
 }
 
 #[test]
