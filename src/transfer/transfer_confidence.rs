@@ -5,8 +5,9 @@ use nalgebra::DMatrix;
 /// probability carried for each face's final label, averaged with its neighbours' twice (a lone
 /// face in an uncertain patch is not trusted), and lowered near a border, within
 /// `BORDER_BAND`·√area: templates and targets differ most in where their parts meet, so most
-/// wrong faces lie there. `surface`: the graph's steps with no crease detour; `areas`: #F.
-pub fn transfer_confidence(graph: &FaceGraph, surface: &CreaseSteps, areas: &[f64], p: &DMatrix<f64>, labels: &[u32]) -> Vec<f64> {
+/// wrong faces lie there; but not a lens's edge (`lenses`: #F from `lens_faces`, or empty),
+/// which the file draws. `surface`: the graph's steps with no crease detour; `areas`: #F.
+pub fn transfer_confidence(graph: &FaceGraph, surface: &CreaseSteps, areas: &[f64], lenses: &[bool], p: &DMatrix<f64>, labels: &[u32]) -> Vec<f64> {
     let mut c: Vec<f64> = (0..labels.len()).map(|f| p[(f, labels[f] as usize)].clamp(0.0, 1.0)).collect();
     for _ in 0..SMOOTHING_ROUNDS {
         c = (0..c.len())
@@ -16,7 +17,9 @@ pub fn transfer_confidence(graph: &FaceGraph, surface: &CreaseSteps, areas: &[f6
             })
             .collect();
     }
-    let border: Vec<usize> = (0..labels.len()).filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| labels[g as usize] != labels[f])).collect();
+    let lens = |f: usize| lenses.get(f).copied().unwrap_or(false);
+    let across = |f: usize, g: usize| labels[g] != labels[f] && lens(g) == lens(f);
+    let border: Vec<usize> = (0..labels.len()).filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| across(f, g as usize))).collect();
     let distance = crease_distance(surface, &border);
     let width = BORDER_BAND * areas.iter().sum::<f64>().sqrt();
     (0..c.len()).map(|f| c[f].min(distance[f] / width)).collect()

@@ -123,9 +123,11 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         }
     };
     let segment = start.elapsed().as_secs_f64() - carry;
-    let mut confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, agreement.as_ref().unwrap_or(&p), &labels);
+    let mut confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &lenses, agreement.as_ref().unwrap_or(&p), &labels);
     if let Some(clear) = clear {
-        confidence.iter_mut().zip(clear).for_each(|(c, k)| *c = c.min(k));
+        // A piece carried 2 : 1 (a template's nose pads onto a one-piece front) is still
+        // likely right; only one carried nearer half and half is in doubt.
+        confidence.iter_mut().zip(clear).for_each(|(c, k)| *c = c.min(k.sqrt()));
     }
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })

@@ -530,6 +530,13 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
     eprintln!("plastic sunglasses → sport-b307 splayed: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
     assert!(wrong > 0.01 && flagged >= 0.8, "{flagged} of {wrong}");
+    // A front carried 2 : 1 as front and as the template's nose pads is not in doubt.
+    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let (wrong, _, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
+    eprintln!("eyeglasses → plastic sunglasses: {:.4}, {uncertain:.3} of the surface below 0.5 confidence", 1.0 - wrong);
+    assert!(uncertain <= 0.1, "{uncertain} of the surface uncertain");
 }
 
 /// The share of the surface `labels` (#F) get wrong against `truth`, the share of that below 0.5
