@@ -1,9 +1,9 @@
-use super::{argmax, changes_near_seeds, core_steps, face_graph, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, core_steps, face_graph, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::LoadedMesh;
+use crate::mesh::{part_of_faces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -176,7 +176,10 @@ impl Segmenter {
     fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
         let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
-        self.shorten_from_cores(&cores, seeds, classes)
+        let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
+        let part = part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize));
+        label_part_fragments(&self.graph, &part, &self.areas, seeds, &mut labels);
+        Ok(labels)
     }
 
     /// The default method from `cores` on: walk and cut, then again across the border band.

@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, crease_distance, face_graph, label_unreached, CreaseSteps, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -174,12 +174,34 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
         assert!(s.mesh.topology.components >= 10, "{name}: {} pieces", s.mesh.topology.components);
         let (ten, three) = (score(s, truth, 10, 3, Method::Default), score(s, truth, 3, 1, Method::Default));
         eprintln!("{name}: {ten:.4} / {three:.4}");
-        // sport-b307's lens is welded to its front: the file's parts, not a crease, divide them.
-        assert!(ten >= 0.94 && three >= 0.92, "{name}: {ten} / {three}");
+        // sport-b307's lens is welded to its front: the file's parts, not a crease, divide them,
+        // and its rim's inner lip, joined to the rim at vertices only, stays with its part.
+        assert!(ten >= 0.96 && three >= 0.96, "{name}: {ten} / {three}");
         (ten_sum, three_sum) = (ten_sum + ten, three_sum + three);
     }
     let (ten, three) = (ten_sum / 3.0, three_sum / 3.0);
-    assert!(ten >= 0.975 && three >= 0.97, "mean {ten} / {three}");
+    assert!(ten >= 0.985 && three >= 0.99, "mean {ten} / {three}");
+}
+
+#[test]
+fn a_fragment_of_a_part_reached_only_across_its_border_keeps_its_parts_label() {
+    // Faces 0–5 in a row; part 0 is faces 0–2 and 5, part 1 faces 3–4. Face 5 is joined only
+    // to part 1's face 4, so the walk gives it part 1's label; it holds no seed.
+    let count = 6u32;
+    let neighbours = (0..count).map(|i: u32| [i.checked_sub(1), (i + 1 < count).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
+    let edges = (0..count - 1).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
+    let graph = FaceGraph { neighbours, edges, centroids: (0..count).map(|i| [i as f64, 0.0, 0.0]).collect() };
+    let part = [0, 0, 0, 1, 1, 0];
+    let mut labels = vec![0, 0, 0, 1, 1, 1];
+    label_part_fragments(&graph, &part, &[1.0; 6], &[(0, 0), (3, 1)], &mut labels);
+    assert_eq!(labels, vec![0, 0, 0, 1, 1, 0]);
+    // A seed on it, or a label its part's seeded fragments hold, keeps what the walk gave.
+    let mut seeded = vec![0, 0, 0, 1, 1, 1];
+    label_part_fragments(&graph, &part, &[1.0; 6], &[(0, 0), (3, 1), (5, 1)], &mut seeded);
+    assert_eq!(seeded, vec![0, 0, 0, 1, 1, 1]);
+    let mut held = vec![0, 1, 0, 1, 1, 1];
+    label_part_fragments(&graph, &part, &[1.0; 6], &[(0, 0), (1, 1), (3, 1)], &mut held);
+    assert_eq!(held, vec![0, 1, 0, 1, 1, 1]);
 }
 
 #[test]
