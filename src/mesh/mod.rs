@@ -27,10 +27,10 @@ mod write_glb;
 mod write_off;
 mod write_zip;
 
-pub use hinge_sides::{hinge_sides, HingeSide};
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use front_view::front_view;
+pub use hinge_sides::{hinge_sides, HingeSide};
 pub use lens_faces::lens_faces;
 pub use load::{load_mesh, LoadedMesh, MeshSummary};
 pub use mirror_pieces::{mirror_pieces, mirror_plane};

@@ -6,10 +6,10 @@ use nalgebra::{DMatrix, Vector3};
 /// `arms`: the templates' temple labels, `arm_parts`) carried most onto it, or the first arm
 /// label if none was, in `p` (#F×K, changed in place). A rigid fit askew (a template whose
 /// temples open flat, onto a frame whose temples do not) carries a straight temple as front.
-/// Then by `hinge_sides`: a face of a piece ahead of the hinges (an end piece, a rim, a nose
-/// pad) carried as an arm takes the other label carried most onto all such pieces, `lenses`
-/// (#F, from `lens_faces`) aside: the front's. And a piece well behind them (a temple tip) takes the arm label carried most
-/// onto it, or its nearest temple's.
+/// Then by `hinge_sides`: a piece well behind the hinges (a temple tip) takes the arm label
+/// carried most onto it, or its nearest temple's; a face of a piece ahead of them (an end
+/// piece, a rim, a nose pad) carried as an arm takes the other label carried most onto all
+/// such pieces, `lenses` (#F, from `lens_faces`) aside: the front's.
 pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMatrix<f64>) {
     let Some(&first) = arms.first() else { return };
     let temple = temple_pieces(&target.mesh, &target.areas);
@@ -22,16 +22,10 @@ pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMa
         let mut row = carried.row_mut(piece[f]);
         row += p.row(f) * target.areas[f];
     }
-    let is_arm = |l: u32| arms.contains(&l);
-    let most = |held: &[f64], keep: &dyn Fn(u32) -> bool| (0..held.len() as u32).filter(|&l| keep(l) && held[l as usize] > 0.0).max_by(|&a, &b| held[a as usize].total_cmp(&held[b as usize]));
-    let held = |k: usize| carried.row(k).iter().copied().collect::<Vec<f64>>();
     let side = hinge_sides(&target.mesh, &target.areas, &temple);
+    let arm_label = arm_labels(target, &piece, &side, &carried, arms, first);
     let front: Vec<f64> = (0..p.ncols()).map(|l| (0..side.len()).filter(|&k| side[k] == HingeSide::Ahead).map(|k| carried[(k, l)]).sum()).collect();
-    let front_label = most(&front, &|l| !is_arm(l));
-    let mut arm_label: Vec<Option<u32>> = (0..side.len()).map(|k| (side[k] == HingeSide::Temple).then(|| most(&held(k), &is_arm).unwrap_or(first))).collect();
-    for k in (0..side.len()).filter(|&k| side[k] == HingeSide::Behind) {
-        arm_label[k] = most(&held(k), &is_arm).or_else(|| arm_label[nearest_temple(target, &piece, &temple, k)]);
-    }
+    let front_label = most(&front, &|l| !arms.contains(&l));
     for f in 0..piece.len() {
         let k = piece[f];
         if let Some(label) = arm_label[k] {
@@ -46,16 +40,37 @@ pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMa
     }
 }
 
-/// The temple piece (of `temple`, #P) whose area-weighted centroid is nearest piece `k`'s
-/// (`piece`: #F welded faces' pieces).
-fn nearest_temple(target: &Segmenter, piece: &[usize], temple: &[bool], k: usize) -> usize {
-    let mut sums = vec![(Vector3::zeros(), 0.0); temple.len()];
+/// The label among `held` (area per label) that `keep` allows and holds most, if any holds some.
+fn most(held: &[f64], keep: &dyn Fn(u32) -> bool) -> Option<u32> {
+    (0..held.len() as u32).filter(|&l| keep(l) && held[l as usize] > 0.0).max_by(|&a, &b| held[a as usize].total_cmp(&held[b as usize]))
+}
+
+/// #P: the arm label each temple piece and each piece behind the hinges (`side`) takes, from
+/// what was `carried` onto it (#P×K areas), else the `first` arm label or, behind the hinges,
+/// its nearest temple's; `None` for the other pieces. `piece`: #F welded faces' pieces.
+fn arm_labels(target: &Segmenter, piece: &[usize], side: &[HingeSide], carried: &DMatrix<f64>, arms: &[u32], first: u32) -> Vec<Option<u32>> {
+    let held = |k: usize| carried.row(k).iter().copied().collect::<Vec<f64>>();
+    let is_arm = |l: u32| arms.contains(&l);
+    let mut label: Vec<Option<u32>> = (0..side.len()).map(|k| (side[k] == HingeSide::Temple).then(|| most(&held(k), &is_arm).unwrap_or(first))).collect();
+    if side.contains(&HingeSide::Behind) {
+        let centres = piece_centres(target, piece, side.len());
+        let temples: Vec<usize> = (0..side.len()).filter(|&j| side[j] == HingeSide::Temple).collect();
+        for k in (0..side.len()).filter(|&k| side[k] == HingeSide::Behind) {
+            let nearest = temples.iter().copied().min_by(|&a, &b| (centres[a] - centres[k]).norm().total_cmp(&(centres[b] - centres[k]).norm()));
+            label[k] = most(&held(k), &is_arm).or_else(|| nearest.and_then(|j| label[j]));
+        }
+    }
+    label
+}
+
+/// #P area-weighted centroids of the `count` pieces (`piece`: #F welded faces' pieces).
+fn piece_centres(target: &Segmenter, piece: &[usize], count: usize) -> Vec<Vector3<f64>> {
+    let mut sums = vec![(Vector3::zeros(), 0.0); count];
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
         let s = &mut sums[piece[f]];
         (s.0, s.1) = (s.0 + Vector3::from(c) * target.areas[f], s.1 + target.areas[f]);
     }
-    let centre = |j: usize| sums[j].0 / sums[j].1.max(f64::MIN_POSITIVE);
-    (0..temple.len()).filter(|&j| temple[j]).min_by(|&a, &b| (centre(a) - centre(k)).norm().total_cmp(&(centre(b) - centre(k)).norm())).unwrap_or(k)
+    sums.into_iter().map(|(m, a)| m / a.max(f64::MIN_POSITIVE)).collect()
 }
 
 /// The labels a template (`s`, #F welded-face `labels` over `classes`) draws on its pieces
