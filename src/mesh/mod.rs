@@ -3,6 +3,7 @@
 mod error;
 mod external;
 mod filled_share;
+mod folded_temple_pieces;
 mod front_view;
 mod gltf;
 mod hinge_sides;
@@ -29,6 +30,7 @@ mod write_zip;
 
 pub use error::MeshError;
 pub use external::{ExternalFiles, FileMap, NoFiles};
+pub use folded_temple_pieces::folded_temple_pieces;
 pub use front_view::front_view;
 pub use hinge_sides::{hinge_sides, HingeSide};
 pub use lens_faces::lens_faces;

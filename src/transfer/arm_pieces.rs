@@ -1,8 +1,9 @@
-use crate::mesh::{hinge_sides, temple_pieces, HingeSide};
+use crate::mesh::{folded_temple_pieces, hinge_sides, temple_pieces, HingeSide};
 use crate::segment::Segmenter;
 use nalgebra::{DMatrix, Vector3};
 
-/// Gives every piece of `target` shaped as a temple (`temple_pieces`) the arm label (of
+/// Gives every piece of `target` shaped as a temple, open or folded (`temple_pieces`,
+/// `folded_temple_pieces`), the arm label (of
 /// `arms`: the templates' temple labels, `arm_parts`) carried most onto it, or the first arm
 /// label if none was, in `p` (#F×K, changed in place). A rigid fit askew (a template whose
 /// temples open flat, onto a frame whose temples do not) carries a straight temple as front.
@@ -13,7 +14,8 @@ use nalgebra::{DMatrix, Vector3};
 pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMatrix<f64>) {
     let Some(&first) = arms.first() else { return };
     let temple = temple_pieces(&target.mesh, &target.areas);
-    if !temple.contains(&true) {
+    let folded = folded_temple_pieces(&target.mesh, &target.areas);
+    if !temple.contains(&true) && !folded.contains(&true) {
         return;
     }
     let piece = target.mesh.face_pieces();
@@ -22,7 +24,8 @@ pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMa
         let mut row = carried.row_mut(piece[f]);
         row += p.row(f) * target.areas[f];
     }
-    let side = hinge_sides(&target.mesh, &target.areas, &temple);
+    let mut side = hinge_sides(&target.mesh, &target.areas, &temple);
+    (0..side.len()).filter(|&k| folded[k]).for_each(|k| side[k] = HingeSide::Temple);
     let arm_label = arm_labels(target, &piece, &side, &carried, arms, first);
     let front: Vec<f64> = (0..p.ncols()).map(|l| (0..side.len()).filter(|&k| side[k] == HingeSide::Ahead).map(|k| carried[(k, l)]).sum()).collect();
     let front_label = most(&front, &|l| !arms.contains(&l));

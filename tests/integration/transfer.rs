@@ -350,6 +350,43 @@ fn temple_pieces_are_the_long_thin_pieces_going_back() {
 }
 
 #[test]
+fn temples_folded_behind_the_front_are_found() {
+    use lunette::mesh::{folded_temple_pieces, temple_pieces};
+    let frames = [
+        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
+        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+    ];
+    let temple = 0;
+    for (s, truth) in &frames {
+        assert!(!folded_temple_pieces(&s.mesh, &s.areas).contains(&true), "{}: open temples are not folded ones", s.mesh.name);
+        let folded = Segmenter::new(splay_temples(&s.mesh, truth, temple, -80.0), &Default::default());
+        let found = folded_temple_pieces(&folded.mesh, &folded.areas);
+        assert!(!temple_pieces(&folded.mesh, &folded.areas).contains(&true));
+        let piece = folded.mesh.face_pieces();
+        let area_where = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| folded.areas[f]).sum::<f64>();
+        let (false_found, true_found, temples) = (area_where(&|f| found[piece[f]] && truth[f] != temple), area_where(&|f| found[piece[f]] && truth[f] == temple), area_where(&|f| truth[f] == temple));
+        eprintln!("{}: folded temples found {:.3} of the temples' area", s.mesh.name, true_found / temples);
+        // Sport-b307's rubber tips and hinge parts, pieces of their own, are no temples alone
+        // (0.79 of its temples' area found).
+        assert!(false_found == 0.0 && true_found >= 0.75 * temples, "{}: {false_found} wrongly, {true_found} of {temples}", s.mesh.name);
+    }
+}
+
+#[test]
+fn a_frame_with_its_temples_folded_takes_temple_labels() {
+    // Folded behind the front, the eyeglasses' temples were copied from the plastic
+    // sunglasses' front (0.788).
+    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let folded = Segmenter::new(splay_temples(&c.mesh, &truth, 0, -80.0), &Default::default());
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &folded, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &folded.areas);
+    eprintln!("plastic sunglasses → eyeglasses folded: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses folded: {accuracy:.4}");
+}
+
+#[test]
 fn pieces_ahead_of_the_hinges_are_front_and_well_behind_them_temple() {
     // Sport B307's end pieces (the front's hinge blocks) straddle its temples' front ends; its
     // rubber temple tips are pieces of their own far behind them.
