@@ -387,6 +387,19 @@ fn a_frame_with_its_temples_folded_takes_temple_labels() {
 }
 
 #[test]
+fn a_frame_with_its_temples_turned_in_keeps_its_front() {
+    // Turned 30° inward, the plastic sunglasses' temples were no temple pieces (their long axes
+    // under 0.85 of the depth), and a fit askew carried its front as temple (0.711).
+    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let turned = Segmenter::new(splay_temples(&c.mesh, &truth, 0, -30.0), &Default::default());
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &turned, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &turned.areas);
+    eprintln!("eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
+}
+
+#[test]
 fn pieces_ahead_of_the_hinges_are_front_and_well_behind_them_temple() {
     // Sport B307's end pieces (the front's hinge blocks) straddle its temples' front ends; its
     // rubber temple tips are pieces of their own far behind them.
