@@ -373,28 +373,27 @@ fn temples_folded_behind_the_front_are_found() {
     }
 }
 
-#[test]
-fn a_frame_with_its_temples_folded_takes_temple_labels() {
-    // Folded behind the front, the eyeglasses' temples were copied from the plastic
-    // sunglasses' front (0.788).
-    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let folded = Segmenter::new(splay_temples(&c.mesh, &truth, 0, -80.0), &Default::default());
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &folded, TransferRule::Auto).unwrap();
-    let accuracy = area_accuracy(&got.labels, &truth, &folded.areas);
-    eprintln!("plastic sunglasses → eyeglasses folded: {accuracy:.4}");
-    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses folded: {accuracy:.4}");
+/// Area accuracy of `template` (its truth as labels) carried onto `target` with its temple
+/// pieces turned outward by `degrees` (inward when negative).
+fn accuracy_onto_turned(template: &(Segmenter, Vec<u32>), target: &(Segmenter, Vec<u32>), degrees: f64) -> f64 {
+    let ((a, la), (c, truth)) = (template, target);
+    let turned = Segmenter::new(splay_temples(&c.mesh, truth, 0, degrees), &Default::default());
+    let got = transfer_labels(&[Template { segmenter: a, labels: la }], 5, &turned, TransferRule::Auto).unwrap();
+    area_accuracy(&got.labels, truth, &turned.areas)
 }
 
 #[test]
-fn a_frame_with_its_temples_turned_in_keeps_its_front() {
+fn frames_with_their_temples_folded_or_turned_in_keep_their_parts() {
+    // Folded behind the front, the eyeglasses' temples were copied from the plastic
+    // sunglasses' front (0.788).
+    let sunglasses = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let eyeglasses = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let accuracy = accuracy_onto_turned(&sunglasses, &eyeglasses, -80.0);
+    eprintln!("plastic sunglasses → eyeglasses folded: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses folded: {accuracy:.4}");
     // Turned 30° inward, the plastic sunglasses' temples were no temple pieces (their long axes
     // under 0.85 of the depth), and a fit askew carried its front as temple (0.711).
-    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let turned = Segmenter::new(splay_temples(&c.mesh, &truth, 0, -30.0), &Default::default());
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &turned, TransferRule::Auto).unwrap();
-    let accuracy = area_accuracy(&got.labels, &truth, &turned.areas);
+    let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -30.0);
     eprintln!("eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
     assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
 }
