@@ -306,15 +306,21 @@ fn psb_front_temple_accuracy(labels: &[u32], truth: &[u32], areas: &[f64]) -> f6
     right / total
 }
 
+/// `psb_front_temple_accuracy` of the PSB `template` (its truth as labels) carried onto `target`
+/// (its real-frame `truth`) by the default rule.
+fn psb_accuracy_onto(template: &(Segmenter, Vec<u32>), target: &Segmenter, truth: &[u32]) -> f64 {
+    let got = transfer_labels(&[Template { segmenter: &template.0, labels: &template.1 }], 2, target, TransferRule::Auto).unwrap();
+    psb_front_temple_accuracy(&got.labels, truth, &target.areas)
+}
+
 #[test]
 fn both_temples_take_one_label_when_a_template_fits_askew() {
     // 47's temples are opened flat; fitted rigidly onto the plastic sunglasses, one temple
     // piece was carried mostly as temple, the other mostly as front (0.824 right). A piece
     // and its mirror image vote together.
-    let (a, la) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    let template = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
     let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
-    let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
+    let accuracy = psb_accuracy_onto(&template, &c, &truth);
     eprintln!("47 → plastic sunglasses: {accuracy:.4}");
     assert!(accuracy >= 0.95, "47 → plastic sunglasses: {accuracy:.4}");
 }
@@ -323,10 +329,9 @@ fn both_temples_take_one_label_when_a_template_fits_askew() {
 fn a_piece_shaped_as_a_temple_takes_a_temple_label() {
     // 47's flat temples fitted askew onto the eyeglasses' straight wire temples carried both as
     // front (0.805 right).
-    let (a, la) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    let template = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
     let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
-    let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
+    let accuracy = psb_accuracy_onto(&template, &c, &truth);
     eprintln!("47 → eyeglasses: {accuracy:.4}");
     assert!(accuracy >= 0.95, "47 → eyeglasses: {accuracy:.4}");
 }
@@ -443,12 +448,11 @@ fn nothing_ahead_of_a_hinge_is_carried_as_temple() {
 fn a_real_frame_turned_mirrored_and_scaled_transfers_as_it_is() {
     // PSB 46's temples open flat: its rigid fit onto any real frame is poor, and onto the
     // plastic sunglasses turned and mirrored it carried much of the front as temple (0.539).
-    let (a, la) = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
+    let template = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
     let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let posed = Segmenter::new(lunette::evaluate::pose_mesh(&c.mesh), &Default::default());
     for (name, target) in [("as it is", &c), ("posed", &posed)] {
-        let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, target, TransferRule::Auto).unwrap();
-        let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &target.areas);
+        let accuracy = psb_accuracy_onto(&template, target, &truth);
         eprintln!("46 → plastic sunglasses {name}: {accuracy:.4}");
         assert!(accuracy >= 0.95, "46 → plastic sunglasses {name}: {accuracy:.4}");
     }
