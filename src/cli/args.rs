@@ -131,6 +131,10 @@ pub enum Command {
         /// Only these model ids, comma-separated.
         #[arg(long, value_delimiter = ',')]
         models: Option<Vec<String>>,
+        /// Drop every model's file structure (parts, materials, see-through marks), as an OFF or
+        /// STL export of the same frame holds it.
+        #[arg(long = "one-part")]
+        one_part: bool,
     },
     /// Score transfer between the models of a folder against their truth (PSB layout:
     /// DIR/off/ID.off, DIR/TRUTH/ID.lab; or DIR/ID/scene.gltf with DIR/ID/truth.seg): each model
@@ -171,6 +175,10 @@ pub enum Command {
         /// another file of the same frame may hold it.
         #[arg(long)]
         posed: bool,
+        /// Drop every model's file structure (parts, materials, see-through marks), as an OFF or
+        /// STL export of the same frame holds it.
+        #[arg(long = "one-part")]
+        one_part: bool,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
+use crate::evaluate::{area_accuracy, matched_agreement, simulate_seeds, without_structure};
 use crate::segment::{Method, Segmenter};
 use crate::spectral::EigsOptions;
 
@@ -9,6 +9,8 @@ pub struct EvalArgs<'a> {
     /// (seeds per segment, of which on the border)
     pub budgets: &'a [(usize, usize)],
     pub models: Option<&'a [String]>,
+    /// Every model's file structure dropped (`without_structure`).
+    pub one_part: bool,
 }
 
 /// Scores every method on every human segmentation under `dir` (PSB layout: off/ID.off,
@@ -33,6 +35,7 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
             (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}", args.dir))
         };
         let mesh = load_mesh_file(&mesh_path, io)?;
+        let mesh = if args.one_part { without_structure(mesh) } else { mesh };
         let segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let mut segs: Vec<String> = io.list_dir(&seg_dir)?.into_iter().filter(|f| f.ends_with(".seg")).collect();
         segs.sort_by_key(|s| s.trim_end_matches(".seg").rsplit('_').next().and_then(|k| k.parse::<u32>().ok()));

@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, class_iou, pose_mesh, simulate_correction, splay_temples};
+use crate::evaluate::{area_accuracy, class_iou, pose_mesh, simulate_correction, splay_temples, without_structure};
 use crate::segment::{Method, Segmenter};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
@@ -28,6 +28,8 @@ pub struct Alterations {
     pub opaque_lenses: bool,
     /// Every target mirrored, turned and scaled (`pose_mesh`) after any splay.
     pub posed: bool,
+    /// Every model's file structure dropped (`without_structure`).
+    pub one_part: bool,
 }
 
 /// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
@@ -45,8 +47,7 @@ struct Model {
 /// mean IoU of each class, and the share of the errors (by area) that fall on faces of
 /// confidence below 0.5, against the share of the surface those faces cover.
 pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
-    let opaque = args.altered.opaque_lenses;
-    let mut targets = load_models(args.dir, args.truth, opaque, io)?;
+    let mut targets = load_models(args.dir, args.truth, &args.altered, io)?;
     if args.altered.splay != 0.0 {
         if args.templates.is_none() {
             return Err("--splay-temples needs --templates: the templates keep their temples as they are".into());
@@ -63,7 +64,7 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
     let templates = match &args.templates {
         Some((dir, classes)) => {
             targets.iter_mut().try_for_each(|m| score_as(m, classes))?;
-            Some(load_models(dir, args.truth, opaque, io)?)
+            Some(load_models(dir, args.truth, &args.altered, io)?)
         }
         None => None,
     };
@@ -115,7 +116,7 @@ fn score_as(m: &mut Model, classes: &[Option<u32>]) -> Result<(), String> {
     Ok(())
 }
 
-fn load_models(dir: &str, truth: &str, opaque: bool, io: &mut dyn Io) -> Result<Vec<Model>, String> {
+fn load_models(dir: &str, truth: &str, altered: &Alterations, io: &mut dyn Io) -> Result<Vec<Model>, String> {
     let entries = io.list_dir(dir)?;
     // Two layouts: PSB's (off/ID.off, TRUTH/ID.lab) and one folder per frame (ID/scene.gltf
     // with its buffers and ID/truth.seg, as real-frames/ holds them).
@@ -138,7 +139,10 @@ fn load_models(dir: &str, truth: &str, opaque: bool, io: &mut dyn Io) -> Result<
             (format!("{dir}/{id}/scene.gltf"), format!("{dir}/{id}/truth.seg"))
         };
         let mut mesh = load_mesh_file(&mesh_path, io)?;
-        if opaque {
+        if altered.one_part {
+            mesh = without_structure(mesh);
+        }
+        if altered.opaque_lenses {
             mesh.parts.iter_mut().for_each(|p| p.see_through = false);
         }
         let segmenter = Segmenter::new(mesh, &EigsOptions::default());

@@ -41,9 +41,9 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     };
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
-        Command::Eval { dir, methods, budgets, models } => eval_command(&dir, &methods, &budgets, models.as_deref(), io),
-        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses, posed } => {
-            let altered = eval_transfer::Alterations { splay, opaque_lenses, posed };
+        Command::Eval { dir, methods, budgets, models, one_part } => eval_command(&dir, &methods, &budgets, models.as_deref(), one_part, io),
+        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses, posed, one_part } => {
+            let altered = eval_transfer::Alterations { splay, opaque_lenses, posed, one_part };
             eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
         }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
@@ -100,7 +100,7 @@ impl crate::mesh::ExternalFiles for Siblings<'_> {
     }
 }
 
-fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Option<&[String]>, io: &mut dyn Io) -> Result<(), String> {
+fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Option<&[String]>, one_part: bool, io: &mut dyn Io) -> Result<(), String> {
     let methods: Vec<crate::segment::Method> = methods.iter().map(|m| m.parse().map_err(|e| format!("{e}"))).collect::<Result<_, String>>()?;
     let budgets: Vec<(usize, usize)> = budgets
         .iter()
@@ -109,7 +109,7 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
             Ok((per.parse().map_err(|_| format!("bad budget '{b}'"))?, border.parse().map_err(|_| format!("bad budget '{b}'"))?))
         })
         .collect::<Result<_, String>>()?;
-    eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models }, io)
+    eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models, one_part }, io)
 }
 
 #[allow(clippy::too_many_arguments)]

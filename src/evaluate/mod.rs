@@ -1,5 +1,5 @@
 //! Scoring segmentations: the simulated careful user (seeds, and the clicks that correct a result), area accuracy, agreement between two
-//! segmentations with their labels matched, a frame's temples opened otherwise, and a frame turned, mirrored and scaled.
+//! segmentations with their labels matched, a frame's temples opened otherwise, a frame turned, mirrored and scaled, and one without its file's structure.
 
 mod accuracy;
 mod class_iou;
@@ -8,6 +8,7 @@ mod pose_mesh;
 mod simulate_correction;
 mod simulate_seeds;
 mod splay_temples;
+mod without_structure;
 
 pub use accuracy::area_accuracy;
 pub use class_iou::class_iou;
@@ -16,3 +17,4 @@ pub use pose_mesh::pose_mesh;
 pub use simulate_correction::simulate_correction;
 pub use simulate_seeds::simulate_seeds;
 pub use splay_temples::splay_temples;
+pub use without_structure::without_structure;

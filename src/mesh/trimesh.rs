@@ -72,6 +72,19 @@ impl TriMesh {
             .collect()
     }
 
+    /// #F×3 unit face normals (right-handed in each face's corner order; zero for a face of no
+    /// area).
+    pub fn normals(&self) -> Vec<[f64; 3]> {
+        (0..self.faces.len())
+            .map(|f| {
+                let [a, b, c] = self.corners(f);
+                let n = cross(sub(b, a), sub(c, a));
+                let l = norm(n);
+                if l > 0.0 { n.map(|x| x / l) } else { [0.0; 3] }
+            })
+            .collect()
+    }
+
     /// #F face areas.
     pub fn face_areas(&self) -> Vec<f64> {
         (0..self.faces.len()).map(|f| triangle_area(&self.corners(f))).collect()

@@ -500,6 +500,11 @@ fn opaque(mut s: Segmenter) -> Segmenter {
     s
 }
 
+/// `s` as a file with no structure holds it (OFF, STL): one part, nothing see-through.
+fn one_part(s: &Segmenter) -> Segmenter {
+    Segmenter::new(lunette::evaluate::without_structure(s.mesh.clone()), &Default::default())
+}
+
 #[test]
 fn lenses_drawn_opaque_are_found_by_their_shape() {
     let frames = [
@@ -508,11 +513,18 @@ fn lenses_drawn_opaque_are_found_by_their_shape() {
         real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
     ];
     for (s, truth) in frames {
-        let s = opaque(s);
-        let lens = lunette::mesh::lens_faces(&s.mesh);
-        let wrong: f64 = (0..truth.len()).filter(|&f| lens[f] != (truth[f] == 2)).map(|f| s.areas[f]).sum();
-        eprintln!("{}: lens faces not the true lenses on {:.4} of the surface", s.mesh.name, wrong / s.areas.iter().sum::<f64>());
-        assert_eq!(wrong, 0.0, "{}: lens faces are exactly the true lenses", s.mesh.name);
+        // With no parts (as an STL export), then opaque: sport-b307's lenses are welded to its
+        // front, so only a crease divides them (its lens faces were 0.74 of the lenses and 0.12
+        // of the front).
+        for s in [one_part(&s), opaque(s)] {
+            let lens = lunette::mesh::lens_faces(&s.mesh);
+            let wrong: f64 = (0..truth.len()).filter(|&f| lens[f] != (truth[f] == 2)).map(|f| s.areas[f]).sum();
+            eprintln!("{} ({} parts): lens faces not the true lenses on {:.4} of the surface", s.mesh.name, s.mesh.parts.len(), wrong / s.areas.iter().sum::<f64>());
+            // Without parts, sport-b307 loses a strip of its front (0.0003 of the surface) to
+            // the lens it borders.
+            let most = if s.mesh.parts.len() == 1 { 0.001 } else { 0.0 };
+            assert!(wrong <= most * s.areas.iter().sum::<f64>(), "{} ({} parts): lens faces are the true lenses", s.mesh.name, s.mesh.parts.len());
+        }
     }
     for id in 41..=50 {
         let s = Segmenter::new(crate::common::load("m.off", psb_off(id)), &Default::default());
@@ -532,6 +544,13 @@ fn a_frame_with_opaque_lenses_transfers_as_one_with_see_through_lenses() {
     eprintln!("sport-b307 → eyeglasses, lenses opaque: {:?} {accuracy:.4}, lens IoU {lens:.3}", got.rule);
     assert_eq!(got.rule, TransferRule::Copy, "both frames' lenses found");
     assert!(accuracy >= 0.95 && lens >= 0.99, "{accuracy}, lens IoU {lens}");
+    // Both without parts: sport-b307's lenses, welded to its front, were found with an eighth
+    // of the front and carried the front onto the eyeglasses' lenses (0.238 right).
+    let (a, c) = (one_part(&a), one_part(&c));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("sport-b307 → eyeglasses, one part each: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "{accuracy}");
 }
 
 #[test]
