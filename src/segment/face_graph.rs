@@ -1,6 +1,6 @@
 use crate::mesh::NO_FACE;
 use crate::mesh::trimesh::{cross, dot, norm, sub};
-use crate::mesh::{part_of_faces, LoadedMesh, TriMesh};
+use crate::mesh::{part_of_faces, LoadedMesh};
 
 /// The dual graph of a mesh: faces joined across manifold edges, weighted by how smoothly the
 /// surface continues there (Lai et al. 2008), so that walks and labels stop at creases.
@@ -41,7 +41,7 @@ const PART_BORDER_LENGTH: f64 = 0.1;
 pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
     let m = &mesh.welded.mesh;
     let outward = outward_signs(mesh);
-    let normals: Vec<[f64; 3]> = (0..m.face_count()).map(|f| unit_normal(m, f).map(|c| c * outward[f])).collect();
+    let normals: Vec<[f64; 3]> = m.normals().into_iter().zip(&outward).map(|(n, &s)| n.map(|c| c * s)).collect();
     let centroids = m.centroids();
     let part = part_of_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize));
     let mut pairs: Vec<(u32, u32, f64, f64, bool)> = Vec::new();
@@ -72,13 +72,6 @@ pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
         edges.push(FaceEdge { faces: [f, g], length });
     }
     FaceGraph { neighbours, edges, centroids }
-}
-
-fn unit_normal(m: &TriMesh, f: usize) -> [f64; 3] {
-    let [a, b, c] = m.corners(f);
-    let n = cross(sub(b, a), sub(c, a));
-    let len = norm(n);
-    if len > 0.0 { n.map(|x| x / len) } else { [0.0; 3] }
 }
 
 /// +1 for faces of pieces wound outward, −1 for pieces wound inward (a mirrored export): the
