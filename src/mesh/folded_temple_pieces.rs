@@ -6,9 +6,10 @@ use nalgebra::Vector3;
 /// A temple is thin: its second principal spread at most this share of its first (folded on
 /// the shared real frames, 0.10–0.13) ...
 const MOST_ASPECT: f64 = 0.25;
-/// ... folded, it runs across the frame: |cos| of its long axis with the front view's width at
-/// least this (0.96–0.98) ...
-const LEAST_ACROSS: f64 = 0.85;
+/// ... folded, it runs across the frame, or within 37° of that: |cos| of its long axis with the
+/// front view's width at least this (0.96–0.98; the pieces `temple_pieces` takes for open
+/// temples lie within 60° of the depth, so every angle between is one or the other) ...
+const LEAST_ACROSS: f64 = 0.8;
 /// ... nearly its whole width: 4 × its first spread at least this share of it (0.94–1.10; the
 /// eyeglasses' rims, thin pieces across the front, 0.53) ...
 const LEAST_LENGTH: f64 = 0.8;

@@ -5,9 +5,11 @@ use super::{front_view, LoadedMesh};
 /// A temple is thin: its second principal spread at most this share of its first (the shared
 /// real frames' temples 0.11–0.13; their fronts, lenses and hinges 0.33 and over) ...
 const MOST_ASPECT: f64 = 0.25;
-/// ... runs from front to back: |cos| of its long axis with the front view's depth at least
-/// this (temples 0.97–0.99, turned 30° inward below 0.85; fronts and lenses 0.25 and under) ...
-const LEAST_ALONG: f64 = 0.7;
+/// ... runs from front to back, or as far as 60° from that: |cos| of its long axis with the
+/// front view's depth at least this (temples 0.97–0.99, turned 45° inward 0.65–0.73; fronts and
+/// lenses 0.25 and under, thin pieces across the front 0.05). Turned further in, a temple is
+/// folded (`folded_temple_pieces`) ...
+const LEAST_ALONG: f64 = 0.5;
 /// ... and is long: 4 × its first spread at least this share of the frame's width (temples
 /// 0.94–1.19; temple tips, pieces of their own, 0.40; docs/transfer.md, "Temple pieces").
 const LEAST_LENGTH: f64 = 0.6;

@@ -401,6 +401,11 @@ fn frames_with_their_temples_folded_or_turned_in_keep_their_parts() {
     let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -30.0);
     eprintln!("eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
     assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
+    // Turned 45° in, they were neither open (within 45° of the depth) nor folded; a fit askew
+    // carried the front onto the whole frame (0.367).
+    let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -45.0);
+    eprintln!("eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
 }
 
 #[test]
