@@ -1,4 +1,4 @@
-use super::front_view::width_across;
+use super::front_width::front_width;
 use super::principal_spreads::principal_spreads;
 use super::{front_view, LoadedMesh};
 use nalgebra::Vector3;
@@ -26,13 +26,10 @@ const MOST_SHARE: f64 = 0.5;
 pub fn folded_temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let view = front_view(m);
-    let (width, across, depth) = (width_across(m, &view), view.row(0).transpose(), view.row(2).transpose());
     let centroids = m.centroids();
+    let (width, across, depth) = (front_width(mesh, &view, areas, &centroids), view.row(0).transpose(), view.row(2).transpose());
     let total: f64 = areas.iter().sum();
-    let mut faces = vec![Vec::new(); mesh.topology.components];
-    for (f, piece) in mesh.face_pieces().into_iter().enumerate() {
-        faces[piece].push(f);
-    }
+    let faces = mesh.piece_faces();
     let shaped: Vec<bool> = faces
         .iter()
         .map(|fs| {

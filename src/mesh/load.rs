@@ -53,6 +53,15 @@ impl LoadedMesh {
         self.welded.mesh.faces.iter().map(|f| self.topology.vertex_component[f[0] as usize] as usize).collect()
     }
 
+    /// #P lists of welded faces, one per connected piece (`face_pieces` inverted).
+    pub fn piece_faces(&self) -> Vec<Vec<usize>> {
+        let mut faces = vec![Vec::new(); self.topology.components];
+        for (f, piece) in self.face_pieces().into_iter().enumerate() {
+            faces[piece].push(f);
+        }
+        faces
+    }
+
     pub fn summary(&self) -> MeshSummary {
         let mesh = &self.welded.mesh;
         MeshSummary {

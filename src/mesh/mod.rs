@@ -5,6 +5,7 @@ mod external;
 mod filled_share;
 mod folded_temple_pieces;
 mod front_view;
+mod front_width;
 mod gltf;
 mod hinge_sides;
 mod lens_faces;

@@ -1,6 +1,6 @@
 use super::filled_share::filled_share;
 use super::principal_spreads::principal_spreads;
-use super::front_view::width_across;
+use super::front_width::front_width;
 use super::{front_view, LoadedMesh};
 use nalgebra::Vector3;
 
@@ -15,7 +15,7 @@ const MOST_THINNESS: f64 = 0.15;
 /// ... facing the viewer: |cos| of its thin axis with the front view's depth (lenses 0.98–0.99,
 /// nose pads 0.15–0.6) ...
 const LEAST_FACING: f64 = 0.8;
-/// ... a fifth to two thirds of the frame's width across (4 × its first spread; lenses
+/// ... a fifth to two thirds of the front's width (`front_width`) (4 × its first spread; lenses
 /// 0.34–0.47, pads and screws under 0.12, fronts 0.9 and over) ...
 const WIDTH_SHARE: std::ops::RangeInclusive<f64> = 0.2..=0.7;
 /// ... and filled, not a ring: the share of its hull it covers (lenses 1.0, rims 0.08–0.45).
@@ -36,7 +36,7 @@ impl<'a> OpaqueLens<'a> {
     /// For `mesh`, with its #F welded faces' `areas` and `centroids`.
     pub fn new(mesh: &'a LoadedMesh, areas: &'a [f64], centroids: &'a [[f64; 3]]) -> Self {
         let view = front_view(&mesh.welded.mesh);
-        let width = width_across(&mesh.welded.mesh, &view);
+        let width = front_width(mesh, &view, areas, centroids);
         OpaqueLens { mesh, areas, centroids, depth: view.row(2).transpose(), width }
     }
 

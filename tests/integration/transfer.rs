@@ -388,7 +388,7 @@ fn accuracy_onto_turned(template: &(Segmenter, Vec<u32>), target: &(Segmenter, V
 }
 
 #[test]
-fn frames_with_their_temples_folded_or_turned_in_keep_their_parts() {
+fn frames_with_their_temples_folded_or_turned_keep_their_parts() {
     // Folded behind the front, the eyeglasses' temples were copied from the plastic
     // sunglasses' front (0.788).
     let sunglasses = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
@@ -406,6 +406,11 @@ fn frames_with_their_temples_folded_or_turned_in_keep_their_parts() {
     let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -45.0);
     eprintln!("eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
     assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
+    // Turned 30° out, the eyeglasses' temple tips made the frame 1.9 times as wide as its front,
+    // so its temples were too short to be temples and the copy swapped front and temple (0.746).
+    let accuracy = accuracy_onto_turned(&sunglasses, &eyeglasses, 30.0);
+    eprintln!("plastic sunglasses → eyeglasses, temples 30° out: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses, temples 30° out: {accuracy:.4}");
 }
 
 #[test]
