@@ -51,7 +51,8 @@ pub fn front_view(mesh: &TriMesh) -> Matrix3<f64> {
     Matrix3::from_rows(&[x.transpose(), y.transpose(), z.transpose()])
 }
 
-/// The extent of `mesh` along the x (width) of `view` (from `front_view`): the frame's width.
+/// The extent of `mesh` along the x (width) of `view` (from `front_view`): the frame's width
+/// when its temples do not splay (`front_width` leaves them out).
 pub(crate) fn width_across(mesh: &TriMesh, view: &Matrix3<f64>) -> f64 {
     let across = view.row(0).transpose();
     let xs = mesh.positions.iter().map(|&p| Vector3::from(p).dot(&across));

@@ -18,8 +18,8 @@ const LEAST_LENGTH: f64 = 0.6;
 const MOST_SHARE: f64 = 0.5;
 
 /// #P connected pieces of `mesh` (its `face_pieces`; `areas`: #F welded faces): whether each is
-/// shaped and placed as a temple — long and thin, running from the front backwards, at most
-/// half the surface. Temples folded across the front are not.
+/// shaped and placed as a temple — long and thin, running from the front backwards or up to 60°
+/// from that, at most half the surface. Temples folded across the front are not.
 pub fn temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let view = front_view(m);
