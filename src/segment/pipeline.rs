@@ -1,4 +1,4 @@
-use super::{argmax, changes_near_seeds, core_steps, face_graph, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
@@ -179,6 +179,7 @@ impl Segmenter {
         let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
         let part = part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize));
         label_part_fragments(&self.graph, &part, &self.areas, seeds, &mut labels);
+        confine_part_labels(&self.graph, &part, seeds, &mut labels);
         Ok(labels)
     }
 

@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, confine_part_labels, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -176,21 +176,49 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
         eprintln!("{name}: {ten:.4} / {three:.4}");
         // sport-b307's lens is welded to its front: the file's parts, not a crease, divide them,
         // and its rim's inner lip, joined to the rim at vertices only, stays with its part.
-        assert!(ten >= 0.96 && three >= 0.96, "{name}: {ten} / {three}");
+        assert!(ten >= 0.99 && three >= 0.96, "{name}: {ten} / {three}");
         (ten_sum, three_sum) = (ten_sum + ten, three_sum + three);
     }
     let (ten, three) = (ten_sum / 3.0, three_sum / 3.0);
-    assert!(ten >= 0.985 && three >= 0.99, "mean {ten} / {three}");
+    // At 10 seeds sport-b307's lens spilled onto a ring of its front's part (0.972; mean 0.9907).
+    assert!(ten >= 0.995 && three >= 0.99, "mean {ten} / {three}");
+}
+
+/// A row of `count` faces, each joined to the next.
+fn row_graph(count: u32) -> FaceGraph {
+    let neighbours = (0..count).map(|i: u32| [i.checked_sub(1), (i + 1 < count).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
+    let edges = (0..count - 1).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
+    FaceGraph { neighbours, edges, centroids: (0..count).map(|i| [i as f64, 0.0, 0.0]).collect() }
+}
+
+#[test]
+fn a_label_seeded_only_on_its_own_part_does_not_spill_into_a_seeded_neighbour() {
+    // Faces 0–7 in a row: part 0 (faces 0–2) a lens seeded label 2 alone, part 1 (3–5) a rim
+    // seeded 1, part 2 (6–7) unseeded. The walk carried the lens onto faces 3 and 7.
+    let graph = row_graph(8);
+    let part = [0, 0, 0, 1, 1, 1, 2, 2];
+    let seeds = [(1, 2), (5, 1)];
+    let mut labels = vec![2, 2, 2, 2, 1, 1, 2, 2];
+    confine_part_labels(&graph, &part, &seeds, &mut labels);
+    assert_eq!(labels, vec![2, 2, 2, 1, 1, 1, 2, 2], "the rim's face 3 back to the rim; the unseeded part keeps the lens");
+    // Reached through another part, not across its own part's border: kept.
+    let mut far = vec![2, 2, 2, 1, 1, 2, 2, 2];
+    let part_far = [0, 0, 0, 1, 1, 3, 3, 3];
+    confine_part_labels(&graph, &part_far, &[(1, 2), (3, 1), (6, 1)], &mut far);
+    assert_eq!(far, vec![2, 2, 2, 1, 1, 2, 2, 2]);
+    // A label seeded in two parts, or sharing its part with another label's seed, names no part.
+    for seeds in [vec![(1, 2), (6, 2), (5, 1)], vec![(1, 2), (2, 1), (5, 1)]] {
+        let mut kept = vec![2, 2, 2, 2, 1, 1, 2, 2];
+        confine_part_labels(&graph, &part, &seeds, &mut kept);
+        assert_eq!(kept, vec![2, 2, 2, 2, 1, 1, 2, 2], "{seeds:?}");
+    }
 }
 
 #[test]
 fn a_fragment_of_a_part_reached_only_across_its_border_keeps_its_parts_label() {
     // Faces 0–5 in a row; part 0 is faces 0–2 and 5, part 1 faces 3–4. Face 5 is joined only
     // to part 1's face 4, so the walk gives it part 1's label; it holds no seed.
-    let count = 6u32;
-    let neighbours = (0..count).map(|i: u32| [i.checked_sub(1), (i + 1 < count).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
-    let edges = (0..count - 1).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
-    let graph = FaceGraph { neighbours, edges, centroids: (0..count).map(|i| [i as f64, 0.0, 0.0]).collect() };
+    let graph = row_graph(6);
     let part = [0, 0, 0, 1, 1, 0];
     let mut labels = vec![0, 0, 0, 1, 1, 1];
     label_part_fragments(&graph, &part, &[1.0; 6], &[(0, 0), (3, 1)], &mut labels);

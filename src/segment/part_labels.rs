@@ -1,0 +1,38 @@
+use super::{label_regions, FaceGraph};
+
+/// Keeps a label that names a part from spilling out of it: when every seed of a label lies in
+/// one of the file's parts and that part holds no other label's seed (a lens seeded on its own
+/// primitive), a region of that label in another part that holds seeds, none of that label,
+/// and that borders the label's part in `graph`, takes the label its own part's seeds hold most.
+/// A lens welded to its rim otherwise spills across the part border onto a ring of the rim.
+/// Parts without seeds may take any label (a temple seeded on one side only), and so may a
+/// region the label reached through other parts. `part`: #F welded faces' part; `seeds`:
+/// (face, label); `labels`: #F, changed in place.
+pub fn confine_part_labels(graph: &FaceGraph, part: &[u32], seeds: &[(usize, u32)], labels: &mut [u32]) {
+    let parts = part.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
+    let classes = seeds.iter().map(|s| s.1 as usize + 1).chain(labels.iter().map(|&l| l as usize + 1)).max().unwrap_or(0);
+    let mut count = vec![vec![0usize; classes]; parts];
+    seeds.iter().for_each(|&(f, l)| count[part[f] as usize][l as usize] += 1);
+    let home: Vec<Option<usize>> = (0..classes).map(|l| home_part(&count, l)).collect();
+    let most: Vec<Option<u32>> = count.iter().map(|c| (0..classes).filter(|&l| c[l] > 0).max_by_key(|&l| (c[l], std::cmp::Reverse(l))).map(|l| l as u32)).collect();
+    let keys: Vec<u32> = (0..labels.len()).map(|f| part[f] * classes as u32 + labels[f]).collect();
+    let (region, regions) = label_regions(graph, &keys);
+    let mut members = vec![Vec::new(); regions];
+    (0..labels.len()).for_each(|f| members[region[f] as usize].push(f));
+    for faces in members {
+        let (p, l) = (part[faces[0]] as usize, labels[faces[0]] as usize);
+        let (Some(h), Some(m)) = (home[l], most[p]) else { continue };
+        let borders_home = || faces.iter().any(|&f| graph.neighbours[f].iter().any(|&(g, _)| part[g as usize] as usize == h));
+        if h != p && count[p][l] == 0 && borders_home() {
+            faces.iter().for_each(|&f| labels[f] = m);
+        }
+    }
+}
+
+/// The one part holding every seed of `label` and no other label's, if there is one.
+fn home_part(count: &[Vec<usize>], label: usize) -> Option<usize> {
+    let mut holding = (0..count.len()).filter(|&p| count[p][label] > 0);
+    let p = holding.next()?;
+    let alone = holding.next().is_none() && count[p].iter().enumerate().all(|(l, &c)| l == label || c == 0);
+    alone.then_some(p)
+}
