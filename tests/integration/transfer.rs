@@ -387,30 +387,30 @@ fn accuracy_onto_turned(template: &(Segmenter, Vec<u32>), target: &(Segmenter, V
     area_accuracy(&got.labels, truth, &turned.areas)
 }
 
+/// Asserts that `template` carried onto `target` with its temples turned by `degrees` (as
+/// `accuracy_onto_turned`) is right on at least 0.95 of the surface; `what` names the case.
+fn at_least_095_onto_turned(template: &(Segmenter, Vec<u32>), target: &(Segmenter, Vec<u32>), degrees: f64, what: &str) {
+    let accuracy = accuracy_onto_turned(template, target, degrees);
+    eprintln!("{what}: {accuracy:.4}");
+    assert!(accuracy >= 0.95, "{what}: {accuracy:.4}");
+}
+
 #[test]
 fn frames_with_their_temples_folded_or_turned_keep_their_parts() {
     // Folded behind the front, the eyeglasses' temples were copied from the plastic
     // sunglasses' front (0.788).
     let sunglasses = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
     let eyeglasses = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let accuracy = accuracy_onto_turned(&sunglasses, &eyeglasses, -80.0);
-    eprintln!("plastic sunglasses → eyeglasses folded: {accuracy:.4}");
-    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses folded: {accuracy:.4}");
+    at_least_095_onto_turned(&sunglasses, &eyeglasses, -80.0, "plastic sunglasses → eyeglasses folded");
     // Turned 30° inward, the plastic sunglasses' temples were no temple pieces (their long axes
     // under 0.85 of the depth), and a fit askew carried its front as temple (0.711).
-    let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -30.0);
-    eprintln!("eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
-    assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 30° in: {accuracy:.4}");
+    at_least_095_onto_turned(&eyeglasses, &sunglasses, -30.0, "eyeglasses → plastic sunglasses, temples 30° in");
     // Turned 45° in, they were neither open (within 45° of the depth) nor folded; a fit askew
     // carried the front onto the whole frame (0.367).
-    let accuracy = accuracy_onto_turned(&eyeglasses, &sunglasses, -45.0);
-    eprintln!("eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
-    assert!(accuracy >= 0.95, "eyeglasses → plastic sunglasses, temples 45° in: {accuracy:.4}");
+    at_least_095_onto_turned(&eyeglasses, &sunglasses, -45.0, "eyeglasses → plastic sunglasses, temples 45° in");
     // Turned 30° out, the eyeglasses' temple tips made the frame 1.9 times as wide as its front,
     // so its temples were too short to be temples and the copy swapped front and temple (0.746).
-    let accuracy = accuracy_onto_turned(&sunglasses, &eyeglasses, 30.0);
-    eprintln!("plastic sunglasses → eyeglasses, temples 30° out: {accuracy:.4}");
-    assert!(accuracy >= 0.95, "plastic sunglasses → eyeglasses, temples 30° out: {accuracy:.4}");
+    at_least_095_onto_turned(&sunglasses, &eyeglasses, 30.0, "plastic sunglasses → eyeglasses, temples 30° out");
 }
 
 #[test]
