@@ -408,12 +408,12 @@ async function renderTemplates() {
   library.render($('#templates'), entries, {
     onRename: async (e) => {
       const name = window.prompt('Template name', e.name);
-      if (name && name.trim()) { await library.rename(e.id, name.trim()); renderTemplates(); }
+      if (name && name.trim()) { await library.rename(e.id, name.trim()); await renderTemplates(); }
     },
     onRemove: async (e) => {
       if (!window.confirm(`Remove the template ${e.name} from this browser?`)) return;
       await library.remove(e.id);
-      renderTemplates();
+      await renderTemplates();
       say(`Removed the template ${e.name}.`);
     },
   });
