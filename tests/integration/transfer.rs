@@ -249,10 +249,23 @@ fn real_frame(name: &str, gltf: &[u8], bin: &[u8], truth: &[u8]) -> (Segmenter, 
     (s, truth)
 }
 
+/// The three frames of `real-frames/`, each prepared with its truth.
+fn eyeglasses() -> (Segmenter, Vec<u32>) {
+    real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"))
+}
+
+fn plastic_sunglasses() -> (Segmenter, Vec<u32>) {
+    real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"))
+}
+
+fn sport_b307() -> (Segmenter, Vec<u32>) {
+    real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"))
+}
+
 #[test]
 fn frames_in_many_pieces_transfer_lens_onto_lens_by_default() {
-    let (a, la) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (a, la) = sport_b307();
+    let (c, truth) = plastic_sunglasses();
     let template = [Template { segmenter: &a, labels: &la }];
     let auto = transfer_labels(&template, 5, &c, TransferRule::Auto).unwrap();
     let aligned = transfer_labels(&template, 5, &c, TransferRule::Aligned).unwrap();
@@ -283,7 +296,7 @@ fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
     // PSB fronts hold their lenses; copied rigidly, 48's temples began on the eyeglasses'
     // lenses (0.727 of the classes both have right).
     let (a, la) = psb_semantic(48, shared!("psb-glasses/semantic/48.lab"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = eyeglasses();
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 2, &c, TransferRule::Auto).unwrap();
     assert_eq!(got.rule, TransferRule::Aligned);
     let accuracy = psb_front_temple_accuracy(&got.labels, &truth, &c.areas);
@@ -319,7 +332,7 @@ fn both_temples_take_one_label_when_a_template_fits_askew() {
     // piece was carried mostly as temple, the other mostly as front (0.824 right). A piece
     // and its mirror image vote together.
     let template = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (c, truth) = plastic_sunglasses();
     let accuracy = psb_accuracy_onto(&template, &c, &truth);
     eprintln!("47 → plastic sunglasses: {accuracy:.4}");
     assert!(accuracy >= 0.95, "47 → plastic sunglasses: {accuracy:.4}");
@@ -330,7 +343,7 @@ fn a_piece_shaped_as_a_temple_takes_a_temple_label() {
     // 47's flat temples fitted askew onto the eyeglasses' straight wire temples carried both as
     // front (0.805 right).
     let template = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (c, truth) = eyeglasses();
     let accuracy = psb_accuracy_onto(&template, &c, &truth);
     eprintln!("47 → eyeglasses: {accuracy:.4}");
     assert!(accuracy >= 0.95, "47 → eyeglasses: {accuracy:.4}");
@@ -339,8 +352,8 @@ fn a_piece_shaped_as_a_temple_takes_a_temple_label() {
 #[test]
 fn temple_pieces_are_the_long_thin_pieces_going_back() {
     let frames = [
-        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
-        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
+        eyeglasses(),
+        plastic_sunglasses(),
     ];
     for (s, truth) in frames {
         let temple = lunette::mesh::temple_pieces(&s.mesh, &s.areas);
@@ -349,7 +362,7 @@ fn temple_pieces_are_the_long_thin_pieces_going_back() {
         assert_eq!(wrong, 0.0, "{}: the temple pieces are the true temples", s.mesh.name);
     }
     // Temples folded across the front run along it, not back.
-    let (s, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (s, truth) = eyeglasses();
     let folded = Segmenter::new(splay_temples(&s.mesh, &truth, 0, -80.0), &Default::default());
     assert!(!lunette::mesh::temple_pieces(&folded.mesh, &folded.areas).contains(&true));
 }
@@ -358,9 +371,9 @@ fn temple_pieces_are_the_long_thin_pieces_going_back() {
 fn temples_folded_behind_the_front_are_found() {
     use lunette::mesh::{folded_temple_pieces, temple_pieces};
     let frames = [
-        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
-        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
-        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+        eyeglasses(),
+        plastic_sunglasses(),
+        sport_b307(),
     ];
     let temple = 0;
     for (s, truth) in &frames {
@@ -399,8 +412,8 @@ fn at_least_095_onto_turned(template: &(Segmenter, Vec<u32>), target: &(Segmente
 fn frames_with_their_temples_folded_or_turned_keep_their_parts() {
     // Folded behind the front, the eyeglasses' temples were copied from the plastic
     // sunglasses' front (0.788).
-    let sunglasses = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let eyeglasses = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let sunglasses = plastic_sunglasses();
+    let eyeglasses = eyeglasses();
     at_least_095_onto_turned(&sunglasses, &eyeglasses, -80.0, "plastic sunglasses → eyeglasses folded");
     // Turned 30° inward, the plastic sunglasses' temples were no temple pieces (their long axes
     // under 0.85 of the depth), and a fit askew carried its front as temple (0.711).
@@ -419,9 +432,9 @@ fn pieces_ahead_of_the_hinges_are_front_and_well_behind_them_temple() {
     // rubber temple tips are pieces of their own far behind them.
     use lunette::mesh::{hinge_sides, temple_pieces, HingeSide};
     let frames = [
-        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
-        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
-        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+        eyeglasses(),
+        plastic_sunglasses(),
+        sport_b307(),
     ];
     let temple = 0;
     for (s, truth) in &frames {
@@ -446,8 +459,8 @@ fn pieces_ahead_of_the_hinges_are_front_and_well_behind_them_temple() {
 fn nothing_ahead_of_a_hinge_is_carried_as_temple() {
     // The plastic sunglasses' temples begin where sport B307's end pieces do: copied rigidly,
     // those pieces were carried part temple, part front, and made whole as temple (0.9424).
-    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (a, la) = plastic_sunglasses();
+    let (c, truth) = sport_b307();
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
     eprintln!("plastic sunglasses → sport-b307: {accuracy:.4}");
@@ -459,7 +472,7 @@ fn a_real_frame_turned_mirrored_and_scaled_transfers_as_it_is() {
     // PSB 46's temples open flat: its rigid fit onto any real frame is poor, and onto the
     // plastic sunglasses turned and mirrored it carried much of the front as temple (0.539).
     let template = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (c, truth) = plastic_sunglasses();
     let posed = Segmenter::new(lunette::evaluate::pose_mesh(&c.mesh), &Default::default());
     for (name, target) in [("as it is", &c), ("posed", &posed)] {
         let accuracy = psb_accuracy_onto(&template, target, &truth);
@@ -472,8 +485,8 @@ fn a_real_frame_turned_mirrored_and_scaled_transfers_as_it_is() {
 fn a_left_temple_labelled_apart_keeps_its_own_label() {
     // A shop that labels the left temple apart (5) must get two temples of two labels: the
     // mirror images vote together only for labels drawn alike on both sides.
-    let (a, mut la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (a, mut la) = plastic_sunglasses();
+    let (c, truth) = eyeglasses();
     let (temple, left_temple) = (0, 5);
     let view = lunette::mesh::front_view(&a.mesh.welded.mesh);
     for (f, p) in a.mesh.welded.mesh.centroids().into_iter().enumerate() {
@@ -496,7 +509,7 @@ fn a_left_temple_labelled_apart_keeps_its_own_label() {
 #[test]
 fn a_see_through_temple_tip_is_no_lens() {
     // Sport B307 draws its lenses and its rubber temple tips see-through.
-    let (s, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (s, truth) = sport_b307();
     let lens = lunette::mesh::lens_faces(&s.mesh);
     let marked = lunette::mesh::see_through_faces(&s.mesh.parts, s.mesh.welded.input_face.iter().map(|&f| f as usize));
     let area = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| s.areas[f]).sum::<f64>();
@@ -518,9 +531,9 @@ fn one_part(s: &Segmenter) -> Segmenter {
 #[test]
 fn lenses_drawn_opaque_are_found_by_their_shape() {
     let frames = [
-        real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg")),
-        real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg")),
-        real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg")),
+        eyeglasses(),
+        plastic_sunglasses(),
+        sport_b307(),
     ];
     for (s, truth) in frames {
         // With no parts (as an STL export), then opaque: sport-b307's lenses are welded to its
@@ -545,8 +558,8 @@ fn lenses_drawn_opaque_are_found_by_their_shape() {
 #[test]
 fn a_frame_with_opaque_lenses_transfers_as_one_with_see_through_lenses() {
     // With the marks cleared, the lenses were carried as front (0.238 right).
-    let (a, la) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (a, la) = sport_b307();
+    let (c, truth) = eyeglasses();
     let (a, c) = (opaque(a), opaque(c));
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
@@ -567,8 +580,8 @@ fn a_frame_with_opaque_lenses_transfers_as_one_with_see_through_lenses() {
 fn a_templates_nose_pads_stay_off_a_front_that_has_none() {
     // The eyeglasses' pads are pieces of their own behind its bridge; a rigid copy put them
     // on a third of the plastic sunglasses' front, one piece (0.884 right).
-    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (a, la) = eyeglasses();
+    let (c, truth) = plastic_sunglasses();
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
     let pad: f64 = (0..truth.len()).filter(|&f| got.labels[f] == 3).map(|f| c.areas[f]).sum::<f64>() / c.areas.iter().sum::<f64>();
@@ -582,8 +595,8 @@ fn a_frame_with_its_temples_splayed_is_aligned_front_to_front() {
     // Its temples turned 15° outward, the eyeglasses lay sideways along the plastic sunglasses' front, one
     // temple on it (0.843 right): a thin frame fits snugly onto part of a thick one. The
     // alignment that leaves the least distance both ways is the upright one.
-    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let (c, truth) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
+    let (a, la) = plastic_sunglasses();
+    let (c, truth) = eyeglasses();
     let splayed = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &splayed, TransferRule::Auto).unwrap();
     let (accuracy, iou) = (area_accuracy(&got.labels, &truth, &c.areas), class_iou(&got.labels, &truth, &c.areas, 5));
@@ -605,16 +618,16 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     // Sport B307 with its temples turned 15° outward: its end pieces, where the plastic
     // sunglasses' hinges are, are carried part hardware, part front, and made whole the wrong
     // way.
-    let (a, la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
-    let (c, truth) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (a, la) = plastic_sunglasses();
+    let (c, truth) = sport_b307();
     let c = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
     eprintln!("plastic sunglasses → sport-b307 splayed: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
     assert!(wrong > 0.01 && flagged >= 0.8, "{flagged} of {wrong}");
     // A front carried 2 : 1 as front and as the template's nose pads is not in doubt.
-    let (a, la) = real_frame("eyeglasses", shared!("real-frames/eyeglasses/scene.gltf"), shared!("real-frames/eyeglasses/scene.bin"), shared!("real-frames/eyeglasses/truth.seg"));
-    let (c, truth) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (a, la) = eyeglasses();
+    let (c, truth) = plastic_sunglasses();
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
     let (wrong, _, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
     eprintln!("eyeglasses → plastic sunglasses: {:.4}, {uncertain:.3} of the surface below 0.5 confidence", 1.0 - wrong);
@@ -636,13 +649,13 @@ fn a_bridge_drawn_on_a_one_piece_front_is_carried() {
     // The plastic sunglasses' front is one piece; a shop labels its middle "bridge". Sport
     // B307's front is a piece (with its lenses) under half the frame: it must not go whole to the
     // front's label, which would wipe the bridge out.
-    let (a, mut la) = real_frame("sunglasses", shared!("real-frames/plastic-sunglasses/scene.gltf"), shared!("real-frames/plastic-sunglasses/scene.bin"), shared!("real-frames/plastic-sunglasses/truth.seg"));
+    let (a, mut la) = plastic_sunglasses();
     let (front, bridge) = (1, 5);
     let centroids = a.mesh.welded.mesh.centroids();
     let half_width = centroids.iter().map(|c| c[0].abs()).fold(0.0, f64::max);
     let middle: Vec<usize> = (0..la.len()).filter(|&f| la[f] == front && centroids[f][0].abs() < 0.1 * half_width).collect();
     middle.into_iter().for_each(|f| la[f] = bridge);
-    let (c, _) = real_frame("sport", shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let (c, _) = sport_b307();
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 6, &c, TransferRule::Auto).unwrap();
     let share = |labels: &[u32], areas: &[f64], l: u32| (0..labels.len()).filter(|&f| labels[f] == l).map(|f| areas[f]).sum::<f64>() / areas.iter().sum::<f64>();
     let (carried, drawn) = (share(&got.labels, &c.areas, bridge), share(&la, &a.areas, bridge));
