@@ -62,8 +62,12 @@ pub enum Command {
     /// --source-labels or --source-seeds; several templates are fused per face.
     Transfer {
         /// A template mesh (repeat for several templates).
-        #[arg(long = "source", required = true)]
+        #[arg(long = "source")]
         sources: Vec<String>,
+        /// A template set (`lunette train`, or the page's "Export library"): each of its
+        /// templates (repeat for several sets; with --source too).
+        #[arg(long = "templates")]
+        sets: Vec<String>,
         /// The preceding source's labels, one per input face (.seg).
         #[arg(long = "source-labels")]
         source_labels: Vec<String>,
@@ -96,22 +100,26 @@ pub enum Command {
         #[arg(long)]
         timings: bool,
     },
-    /// Train a model on labelled meshes (HKS features, the report's Method 2). Known to label
-    /// new frames worse than `transfer` from the same frames (docs/transfer.md): kept as the
-    /// report's method.
+    /// Make one file of labelled meshes to label new frames from: a template set (default),
+    /// which `apply` and `transfer --templates` label by transfer, or the report's Method 2
+    /// (`--method report`: an MLP on HKS features, known to label new frames worse than
+    /// transfer from the same frames, docs/transfer.md; kept as the report's method).
     Train {
         #[arg(long = "mesh", required = true)]
         meshes: Vec<String>,
         /// One .seg per --mesh, in the same order.
         #[arg(long = "labels", required = true)]
         labels: Vec<String>,
-        /// Label names, comma-separated.
+        /// Label names, comma-separated (default label0, label1, ...).
         #[arg(long, value_delimiter = ',')]
         names: Option<Vec<String>>,
+        /// templates (a template set, .zip) or report (the report's MLP, JSON).
+        #[arg(long, default_value = "templates")]
+        method: String,
         #[arg(long)]
         out: String,
     },
-    /// Label a mesh with a trained model.
+    /// Label a mesh with what `train` made: a template set (by transfer, rule auto) or a model.
     Apply {
         #[arg(long)]
         model: String,

@@ -50,12 +50,12 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
         Command::Generate { resolution, temples, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
-        Command::Transfer { targets, out, out_dir, confidence_out, confidence_out_dir, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
+        Command::Transfer { sets, targets, out, out_dir, confidence_out, confidence_out_dir, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
             let (out, out_dir, confidence_out, confidence_out_dir) = (out.as_deref(), out_dir.as_deref(), confidence_out.as_deref(), confidence_out_dir.as_deref());
-            let args = transfer::TransferArgs { sources: &sources, targets: &targets, out, out_dir, confidence_out, confidence_out_dir, rule: &rule, timings };
+            let args = transfer::TransferArgs { sources: &sources, sets: &sets, targets: &targets, out, out_dir, confidence_out, confidence_out_dir, rule: &rule, timings };
             transfer::run(&args, io)
         }),
-        Command::Train { meshes, labels, names, out } => train::train(&meshes, &labels, names.as_deref(), &out, io),
+        Command::Train { meshes, labels, names, method, out } => train::train(&train::TrainArgs { meshes: &meshes, labels: &labels, names: names.as_deref(), method: &method, out: &out }, io),
         Command::Apply { model, mesh, out } => train::apply(&model, &mesh, &out, io),
         Command::Subdivide { mesh, times, out } => subdivide::run(&mesh, times, &out, io),
         Command::Spectrum { mesh, k, out, vectors, timings, matrices } => {
@@ -75,24 +75,38 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
 
 /// Reads and loads the mesh at `path`, finding a `.gltf`'s buffers beside it.
 pub(crate) fn load_mesh_file(path: &str, io: &mut dyn Io) -> Result<crate::mesh::LoadedMesh, String> {
+    load_mesh_with_files(path, io).map(|(mesh, _)| mesh)
+}
+
+/// The mesh at `path` and the files it was read from: (name, bytes), the mesh first, then
+/// the files beside it that it refers to.
+pub(crate) fn load_mesh_with_files(path: &str, io: &mut dyn Io) -> Result<(crate::mesh::LoadedMesh, Vec<(String, Vec<u8>)>), String> {
     let bytes = io.read(path)?;
     let dir = match path.rfind('/') {
         Some(i) => &path[..=i],
         None => "",
     };
-    let siblings = Siblings { dir, io: std::cell::RefCell::new(io) };
-    crate::mesh::load_mesh(path, &bytes, &siblings, Default::default()).map_err(|e| format!("{path}: {e}"))
+    let siblings = Siblings { dir, io: std::cell::RefCell::new(io), read: Default::default() };
+    let mesh = crate::mesh::load_mesh(path, &bytes, &siblings, Default::default()).map_err(|e| format!("{path}: {e}"))?;
+    let name = path.rsplit('/').next().unwrap_or(path).to_string();
+    Ok((mesh, std::iter::once((name, bytes)).chain(siblings.read.into_inner()).collect()))
 }
 
-/// The files beside a mesh on disk, for a `.gltf`'s external buffers.
+/// The files beside a mesh on disk, for a `.gltf`'s external buffers; those read are kept.
 struct Siblings<'a> {
     dir: &'a str,
     io: std::cell::RefCell<&'a mut dyn Io>,
+    read: std::cell::RefCell<Vec<(String, Vec<u8>)>>,
 }
 
 impl crate::mesh::ExternalFiles for Siblings<'_> {
     fn get(&self, name: &str) -> Option<Vec<u8>> {
-        self.io.borrow_mut().read(&format!("{}{name}", self.dir)).ok()
+        let bytes = self.io.borrow_mut().read(&format!("{}{name}", self.dir)).ok()?;
+        let mut read = self.read.borrow_mut();
+        if !read.iter().any(|(n, _)| n == name) {
+            read.push((name.to_string(), bytes.clone()));
+        }
+        Some(bytes)
     }
     fn names(&self) -> Vec<String> {
         let dir = if self.dir.is_empty() { "." } else { self.dir };
@@ -133,12 +147,17 @@ fn score_class(c: &str) -> Result<Option<u32>, String> {
 
 /// Labels per welded face from a `.seg` file (one label per input face).
 pub(crate) fn read_labels(s: &crate::segment::Segmenter, path: &str, io: &mut dyn Io) -> Result<Vec<u32>, String> {
+    read_mesh_labels(&s.mesh, path, io)
+}
+
+/// Labels per welded face of `mesh` from a `.seg` file (one label per input face).
+pub(crate) fn read_mesh_labels(mesh: &crate::mesh::LoadedMesh, path: &str, io: &mut dyn Io) -> Result<Vec<u32>, String> {
     let text = io.read(path)?;
     let per_input: Vec<u32> = String::from_utf8_lossy(&text)
         .split_whitespace()
         .map(|t| t.parse::<u32>().map_err(|_| format!("{path}: '{t}' is not a label")))
         .collect::<Result<_, _>>()?;
-    let welded = &s.mesh.welded;
+    let welded = &mesh.welded;
     if per_input.len() != welded.input_faces() {
         return Err(format!("{path}: {} labels for {} faces", per_input.len(), welded.input_faces()));
     }

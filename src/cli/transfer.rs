@@ -1,7 +1,7 @@
 use super::{load_mesh_file, read_labels, write_labels, Io};
 use crate::mesh::LoadedMesh;
 use crate::segment::{Method, Seeds, Segmenter};
-use crate::transfer::{transfer_labels, Template, TransferRule, Transferred};
+use crate::transfer::{transfer_labels, Template, TemplateSet, TransferRule, Transferred};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
 
@@ -35,6 +35,8 @@ fn template_labels(s: &Segmenter, source: &TemplateLabels, io: &mut dyn Io) -> R
 pub struct TransferArgs<'a> {
     /// Each template mesh with where its labels come from.
     pub sources: &'a [(String, TemplateLabels)],
+    /// Template sets, each of whose templates is one more.
+    pub sets: &'a [String],
     pub targets: &'a [String],
     /// The labels of a single target.
     pub out: Option<&'a str>,
@@ -59,7 +61,7 @@ struct Templates {
 pub fn run(args: &TransferArgs, io: &mut dyn Io) -> Result<(), String> {
     let rule: TransferRule = args.rule.parse()?;
     let outputs = output_paths(args)?;
-    let templates = prepare_templates(args.sources, io)?;
+    let templates = prepare_templates(args.sources, args.sets, io)?;
     let total = args.targets.len();
     let mut failed = Vec::new();
     let mut done = 0;
@@ -91,8 +93,8 @@ fn output_paths(args: &TransferArgs) -> Result<Vec<(String, Option<String>)>, St
     if args.targets.is_empty() {
         return Err("give at least one --target".into());
     }
-    if args.sources.is_empty() {
-        return Err("give at least one --source with its --source-labels or --source-seeds".into());
+    if args.sources.is_empty() && args.sets.is_empty() {
+        return Err("give at least one --source with its --source-labels or --source-seeds, or --templates".into());
     }
     let several = args.targets.len() > 1;
     if several && (args.out.is_some() || args.confidence_out.is_some()) {
@@ -123,24 +125,53 @@ fn stem_of(path: &str) -> String {
     name.rsplit_once('.').map_or(name, |(s, _)| s).to_string()
 }
 
+/// Label names met so far: the first file that named them, and the names.
+type Names = Option<(String, Vec<String>)>;
+
 /// Prepares each template and its labels, refusing templates that name labels differently.
-fn prepare_templates(sources: &[(String, TemplateLabels)], io: &mut dyn Io) -> Result<Templates, String> {
+fn prepare_templates(sources: &[(String, TemplateLabels)], sets: &[String], io: &mut dyn Io) -> Result<Templates, String> {
     let start = Instant::now();
     let mut prepared = Vec::new();
-    let mut names: Option<(String, Vec<String>)> = None;
+    let mut names: Names = None;
     for (path, labels) in sources {
         let s = prepare(path, io)?;
         let (l, n) = template_labels(&s, labels, io)?;
         if let Some(n) = n {
-            match &names {
-                Some((first, m)) if *m != n => return Err(format!("templates name their labels differently: {first} has {m:?}, {path} has {n:?}")),
-                _ => names = Some((path.clone(), n)),
-            }
+            same_names(&mut names, path, n)?;
         }
         prepared.push((s, l));
     }
-    let classes = prepared.iter().flat_map(|(_, l)| l.iter().copied()).max().unwrap_or(0) as usize + 1;
+    for path in sets {
+        let set = TemplateSet::from_zip(&io.read(path)?).map_err(|e| format!("{path}: {e}"))?;
+        same_names(&mut names, path, set.labels.clone())?;
+        for i in 0..set.templates.len() {
+            let (mesh, labels) = set.load(i).map_err(|e| format!("{path}: {e}"))?;
+            let s = Segmenter::with_spectrum(mesh, &EigsOptions::default(), &mut |_| true).map_err(|e| format!("{path}: template {}: {e}", set.templates[i].name))?;
+            prepared.push((s, labels));
+        }
+    }
+    let named = names.map_or(0, |(_, n)| n.len());
+    let classes = (prepared.iter().flat_map(|(_, l)| l.iter().copied()).max().unwrap_or(0) as usize + 1).max(named);
     Ok(Templates { prepared, classes, seconds: start.elapsed().as_secs_f64() })
+}
+
+/// Keeps `names` (from `path`) as the templates' label names, or refuses them if others came first.
+fn same_names(names: &mut Names, path: &str, n: Vec<String>) -> Result<(), String> {
+    match names {
+        Some((first, m)) if *m != n => Err(format!("templates name their labels differently: {first} has {m:?}, {path} has {n:?}")),
+        Some(_) => Ok(()),
+        None => {
+            *names = Some((path.to_string(), n));
+            Ok(())
+        }
+    }
+}
+
+/// Labels `mesh` from the template set `set` by the default rule; writes `out` (`apply`).
+pub(super) fn label_with_set(set: &str, mesh: &str, out: &str, io: &mut dyn Io) -> Result<(), String> {
+    let (sets, targets) = ([set.to_string()], [mesh.to_string()]);
+    let args = TransferArgs { sources: &[], sets: &sets, targets: &targets, out: Some(out), out_dir: None, confidence_out: None, confidence_out_dir: None, rule: "auto", timings: false };
+    run(&args, io)
 }
 
 /// One target labelled: its prepared mesh, the result, and seconds spent preparing it (the

@@ -137,3 +137,29 @@ fn several_targets_are_labelled_in_one_call_and_a_bad_one_does_not_stop_the_othe
     assert_eq!(lunette(&format!("transfer {template} --target {DATA}/off/47.off {DATA}/off/48.off --out t.seg"), &mut io), 1);
     assert!(io.err.contains("give --out-dir"), "{}", io.err);
 }
+
+#[test]
+fn a_trained_template_set_labels_as_transfer_from_its_frames_does() {
+    let mut io = DiskIo::default();
+    let train = format!("train --mesh {DATA}/off/41.off --labels {DATA}/semantic/41.lab --mesh {DATA}/off/42.off --labels {DATA}/semantic/42.lab --names front,temple --out set.zip");
+    assert_eq!(lunette(&train, &mut io), 0, "{}", io.err);
+    assert_eq!(lunette(&format!("apply --model set.zip {DATA}/off/48.off --out a.seg"), &mut io), 0, "{}", io.err);
+    let transfer = format!("transfer --source {DATA}/off/41.off --source-labels {DATA}/semantic/41.lab --source {DATA}/off/42.off --source-labels {DATA}/semantic/42.lab --target {DATA}/off/48.off --out t.seg");
+    assert_eq!(lunette(&transfer, &mut io), 0, "{}", io.err);
+    assert_eq!(io.written["a.seg"], io.written["t.seg"], "apply labels as transfer from the set's frames");
+    assert_eq!(lunette(&format!("transfer --templates set.zip --target {DATA}/off/48.off --out s.seg"), &mut io), 0, "{}", io.err);
+    assert_eq!(io.written["s.seg"], io.written["t.seg"], "transfer --templates takes the set's frames");
+    // Seeds naming other labels than the set's are refused.
+    io.written.insert("b.json".into(), br#"{"labels": ["rim", "arm"], "seeds": [{"face": 0, "label": 0}, {"face": 3000, "label": 1}]}"#.to_vec());
+    assert_eq!(lunette(&format!("transfer --source {DATA}/off/46.off --source-seeds b.json --templates set.zip --target {DATA}/off/48.off --out s.seg"), &mut io), 1);
+    assert!(io.err.contains("name their labels differently"), "{}", io.err);
+    // The report's model is still made on asking, and applied.
+    let report = format!("train --method report --mesh {DATA}/off/41.off --labels {DATA}/semantic/41.lab --names front,temple --out m.json");
+    assert_eq!(lunette(&report, &mut io), 0, "{}", io.err);
+    assert!(String::from_utf8_lossy(&io.written["m.json"]).contains("lunette-model"));
+    assert_eq!(lunette(&format!("apply --model m.json {DATA}/off/48.off --out m.seg"), &mut io), 0, "{}", io.err);
+    assert_eq!(String::from_utf8_lossy(&io.written["m.seg"]).lines().count(), String::from_utf8_lossy(&io.written["t.seg"]).lines().count());
+    io.written.insert("bad.zip".into(), b"PK\x03\x04 not really".to_vec());
+    assert_eq!(lunette(&format!("apply --model bad.zip {DATA}/off/48.off --out m.seg"), &mut io), 1);
+    assert!(io.err.contains("bad.zip: the file is not a template set"), "{}", io.err);
+}

@@ -12,4 +12,5 @@ mod mesh_import;
 mod model;
 mod segment;
 mod spectral;
+mod template_set;
 mod transfer;
