@@ -3,6 +3,7 @@
 import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 import * as store from './store.js';
 import * as library from './templates.js';
+import { exportLibrary, importLibrary } from './library-file.js';
 import { GREY, labelColour, colourOf } from './colours.js';
 import { SpectrumJob } from './spectrum.js';
 import * as pieces from './pieces.js';
@@ -33,6 +34,8 @@ const state = {
   pieces: null, faceParts: null, pieceFaces: null, highlight: null,
   // Frames opened together ({frames, current}), and the labelling of all of them while it runs.
   catalogue: { frames: [], current: -1 }, labelling: null, catalogueFaults: {},
+  // A library file being imported ({cancel(), done()}).
+  importing: null,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -402,6 +405,47 @@ async function labelFromTemplates() {
   state.worker.postMessage({ type: 'transfer', templates, classes: templates[0].labels.length });
 }
 
+/** "Export library": the library's templates as one file, downloaded. */
+async function exportTemplates() {
+  const templates = await usableTemplates();
+  if (!templates) return;
+  try {
+    say(`Writing ${templates.length} templates to one file…`);
+    const bytes = await exportLibrary(templates, setProgress);
+    setProgress(null);
+    download(bytes, 'lunette-templates.zip', 'application/zip');
+    say(`Exported ${templates.length} templates as lunette-templates.zip ("Import library" reads it, as does lunette transfer --templates).`);
+  } catch (error) {
+    setProgress(null);
+    warn(`Could not export the library: ${error.message ?? error}`);
+  }
+}
+
+/** "Import library": adds each template of a library file, its spectrum computed once. */
+async function importTemplates(file) {
+  const bytes = await file.arrayBuffer();
+  let count = 0;
+  const finish = () => { state.importing = null; setProgress(null); $('#cancel').hidden = true; };
+  $('#cancel').hidden = false;
+  say(`Importing the templates of ${file.name}…`);
+  state.importing = importLibrary(bytes, {
+    progress: setProgress,
+    async template(t) { await library.add(t); count += 1; await renderTemplates(); },
+    done() { finish(); say(`Imported ${count} templates from ${file.name} (${$('#templates').children.length} in the library).`); },
+    failed(message) { finish(); warn(`${file.name}: ${message}${count ? ` (the ${count} templates before it were imported)` : ''}`); },
+  });
+  state.importing.done = () => count;
+}
+
+function cancelImport() {
+  const count = state.importing.done();
+  state.importing.cancel();
+  state.importing = null;
+  setProgress(null);
+  $('#cancel').hidden = true;
+  say(`Import cancelled: ${count} templates were imported.`);
+}
+
 async function renderTemplates() {
   const entries = await library.list();
   $('#templates-title').textContent = entries.length ? `Templates (${entries.length})` : 'Templates';
@@ -480,6 +524,7 @@ function wireControls() {
   $('#frame').addEventListener('click', () => { state.view.frame_model(); draw(); });
   $('#segment').addEventListener('click', segment);
   $('#cancel').addEventListener('click', () => {
+    if (state.importing) { cancelImport(); return; }
     if (state.labelling) { state.labelling.cancel(); state.labelling = null; setProgress(null); $('#cancel').hidden = true; say('Cancelled: the frames labelled so far keep their labels.'); return; }
     state.requests++; startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.');
   });
@@ -489,6 +534,9 @@ function wireControls() {
   $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); state.transferred = null; paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
   $('#save-template').addEventListener('click', saveTemplate);
+  $('#export-library').addEventListener('click', exportTemplates);
+  $('#import-library').addEventListener('click', () => $('#library-file').click());
+  $('#library-file').addEventListener('change', () => { const f = $('#library-file').files[0]; $('#library-file').value = ''; if (f) importTemplates(f); });
   $('#add-label').addEventListener('click', addLabel);
   const brush = $('#brush');
   const showBrush = () => { $('#brush-value').textContent = `${brush.value} px`; };

@@ -5,9 +5,11 @@
 // it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
 // carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'transfer', templates, classes} |
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
-// classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker).
-// Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, error.
-import init, { SegmentSession, TemplateLibrary, exhaust_memory } from './pkg/lunette.js';
+// classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker) |
+// {type: 'export-library', templates, labels} | {type: 'import-library', bytes} (a library file's).
+// Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, library-file,
+// library-template, library-imported, error.
+import init, { SegmentSession, TemplateLibrary, TemplateSetFile, exhaust_memory } from './pkg/lunette.js';
 import { fingerprintOf } from './store.js';
 import { uncertainMask, uncertainPercent } from './confidence.js';
 
@@ -85,6 +87,48 @@ function labelFrame({ index, source }) {
   });
 }
 
+/** The library's `templates` ({name, source, result}) over `labels` as one template set file. */
+function exportLibrary({ templates, labels }) {
+  const set = new TemplateSetFile(labels);
+  try {
+    templates.forEach((t, i) => {
+      progress(`template ${i + 1} of ${templates.length} (${t.name})`, i / templates.length);
+      const result = Uint32Array.from(t.result);
+      if (t.source.type === 'sample') set.add_sample(t.name, t.source.resolution, result);
+      else set.add(t.name, t.source.names, t.source.contents, result);
+    });
+    const bytes = set.to_zip();
+    postMessage({ type: 'library-file', bytes }, [bytes.buffer]);
+  } finally {
+    set.free();
+  }
+}
+
+/** Each template of a set file, as the library keeps it (its spectrum computed here, once). */
+function importLibrary({ bytes }) {
+  const set = TemplateSetFile.read(new Uint8Array(bytes));
+  try {
+    const labels = set.labels();
+    for (let i = 0; i < set.len(); i++) {
+      const name = set.name(i);
+      const names = set.file_names(i);
+      const { session, labels: result } = set.open(i);
+      try {
+        const stage = `template ${i + 1} of ${set.len()} (${name})`;
+        withSpectrum(session, null, stage);
+        const spectrum = { values: Float64Array.from(session.spectrum_values()), vectors: Float64Array.from(session.spectrum_vectors()) };
+        const source = { type: 'open', names, contents: set.file_contents(i) };
+        postMessage({ type: 'library-template', template: { name, file: names[0], faces: result.length, labels, result: Array.from(result), source, spectrum } });
+      } finally {
+        session.free();
+      }
+    }
+    postMessage({ type: 'library-imported', count: set.len() });
+  } finally {
+    set.free();
+  }
+}
+
 function segment(data) {
   if (!prepared) throw new Error('the mesh is still being prepared');
   progress('labelling', 0.5);
@@ -109,6 +153,8 @@ self.onmessage = async ({ data }) => {
     else if (data.type === 'exhaust-memory') exhaust_memory();
     else if (data.type === 'catalogue-templates') catalogueTemplates(data);
     else if (data.type === 'label-frame') labelFrame(data);
+    else if (data.type === 'export-library') exportLibrary(data);
+    else if (data.type === 'import-library') importLibrary(data);
   } catch (error) {
     // A trap leaves the wasm instance unusable: say so and let the page start a fresh worker.
     const fatal = error instanceof WebAssembly.RuntimeError;

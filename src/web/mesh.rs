@@ -117,21 +117,35 @@ pub fn open_mesh(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Resul
 
 /// Reads and welds the mesh among files dropped together (the page and its worker alike).
 pub(crate) fn load_dropped(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<LoadedMesh, JsError> {
-    let files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
+    let files = mesh_first(names, contents)?;
+    let ((name, bytes), rest) = files.split_first().expect("mesh_first gives the mesh");
+    load_mesh(name, bytes, &FileMap(rest.to_vec()), Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))
+}
+
+/// Files dropped together as (name, bytes), the mesh first: the first file in a mesh format
+/// that is not a buffer; refused if there is none.
+pub(crate) fn mesh_first(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<Vec<(String, Vec<u8>)>, JsError> {
+    let mut files: Vec<(String, Vec<u8>)> = names.into_iter().zip(contents.iter().map(|c| c.to_vec())).collect();
     let main = files
         .iter()
         .position(|(n, b)| MeshFormat::detect(n, b).is_some() && !n.to_ascii_lowercase().ends_with(".bin"))
         .ok_or_else(|| JsError::new("none of the files is a mesh Lunette reads (glTF, GLB, OFF, OBJ, STL, PLY)"))?;
-    let (name, bytes) = &files[main];
-    let external = FileMap(files.iter().enumerate().filter(|(i, _)| *i != main).map(|(_, f)| f.clone()).collect());
-    load_mesh(name, bytes, &external, Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))
+    let mesh = files.remove(main);
+    files.insert(0, mesh);
+    Ok(files)
+}
+
+/// The page's sample frame at `resolution` as a binary glTF (what `sample_frame` opens).
+pub(crate) fn sample_glb(resolution: usize) -> (crate::generate::LabelledMesh, Vec<u8>) {
+    let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
+    let glb = crate::mesh::write_glb(&frame.mesh, None);
+    (frame, glb)
 }
 
 /// The page's sample: a generated glasses frame at `resolution`, with its true labels.
 #[wasm_bindgen]
 pub fn sample_frame(resolution: usize) -> Result<MeshHandle, JsError> {
-    let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
-    let glb = crate::mesh::write_glb(&frame.mesh, None);
+    let (frame, glb) = sample_glb(resolution);
     let mesh = load_mesh("sample-frame.glb", &glb, &crate::mesh::NoFiles, Default::default())
         .map_err(|e| JsError::new(&e.to_string()))?;
     Ok(MeshHandle { mesh, truth: Some(frame.labels), label_names: frame.names })

@@ -5,6 +5,7 @@ mod archive;
 mod cli;
 mod mesh;
 mod segment_session;
+mod template_set;
 mod templates;
 mod view;
 
@@ -12,6 +13,7 @@ pub use archive::zip_files;
 pub use cli::run_cli;
 pub use mesh::{open_mesh, sample_frame, MeshHandle};
 pub use segment_session::SegmentSession;
+pub use template_set::TemplateSetFile;
 pub use templates::TemplateLibrary;
 pub use view::View;
 

@@ -1,4 +1,3 @@
-use crate::generate::{generate_frame, FrameParams};
 use crate::mesh::{load_mesh, NoFiles};
 use crate::segment::{Method, Segmenter};
 use crate::spectral::{Eigen, EigsOptions};
@@ -27,8 +26,7 @@ impl SegmentSession {
 
     /// Prepares the page's sample frame (the same mesh `sample_frame` returns).
     pub fn sample(resolution: usize) -> Result<SegmentSession, JsError> {
-        let frame = generate_frame(&FrameParams { resolution, ..Default::default() });
-        let glb = crate::mesh::write_glb(&frame.mesh, None);
+        let (_, glb) = super::mesh::sample_glb(resolution);
         let mesh = load_mesh("sample-frame.glb", &glb, &NoFiles, Default::default()).map_err(js_error)?;
         Ok(SegmentSession { segmenter: Segmenter::new(mesh, &EigsOptions::default()) })
     }

@@ -262,6 +262,28 @@ async function openPsb(page, id) {
 const psbTruth = (id) => fs.readFileSync(path.join(shared, `psb-glasses/semantic/${id}.lab`), 'utf8').trim().split(/\s+/).map(Number);
 const agreement = (labels, truth) => labels.filter((l, f) => l === truth[f]).length / truth.length;
 
+/** Exports the library (two PSB frames, front/temple) as one file, empties it, imports the
+ *  file back (a file that is no library refused first): the same templates, by name. */
+async function throughLibraryFile(page, list) {
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Export library' }).click();
+  const file = await (await download).path();
+  await page.getByRole('status').filter({ hasText: 'Exported 2 templates' }).waitFor();
+  const manifest = JSON.parse(unzip(fs.readFileSync(file))['templates.json']);
+  assert.deepEqual([manifest.format, manifest.labels, manifest.templates.map((t) => t.name)], ['lunette-templates', ['front', 'temple'], ['41.off', 'round frame']]);
+  assert.equal(manifest.templates[0].labels.length, psbTruth(41).length, 'a label per input face');
+  for (const name of ['41.off', 'round frame']) {
+    await page.getByRole('button', { name: `Remove template ${name}` }).click();
+    await page.getByRole('status').filter({ hasText: `Removed the template ${name}` }).waitFor();
+  }
+  assert.equal(await list.count(), 0);
+  await page.locator('#library-file').setInputFiles(path.join(shared, 'psb-glasses/off/41.off'));
+  await page.getByRole('alert').filter({ hasText: '41.off: the file is not a template set' }).waitFor();
+  await page.locator('#library-file').setInputFiles({ name: 'shop.zip', mimeType: 'application/zip', buffer: fs.readFileSync(file) });
+  await page.getByRole('status').filter({ hasText: 'Imported 2 templates from shop.zip (2 in the library)' }).waitFor({ timeout: 60000 });
+  assert.deepEqual(await list.allTextContents().then((t) => t.map((x) => x.startsWith('41.off') || x.startsWith('round frame'))), [true, true]);
+}
+
 test('a library of two PSB frames labels a third; a click where it is wrong corrects it', async () => {
   const { page } = browser;
   // Prompts (rename) get a name, confirmations (remove, leave with unsaved work) a yes.
@@ -280,6 +302,7 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   await page.getByRole('button', { name: 'Remove template sample-frame.glb' }).click();
   await page.getByRole('status').filter({ hasText: 'Removed the template' }).waitFor();
   assert.equal(await list.count(), 2);
+  await throughLibraryFile(page, list);
   await page.getByRole('button', { name: 'Label from templates' }).click();
   await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor({ timeout: 120000 });
   const truth = psbTruth(48);
