@@ -47,14 +47,19 @@ fn template_set(args: &TrainArgs, io: &mut dyn Io) -> Result<(), String> {
     }
     let classes = loaded.iter().flat_map(|l| l.3.iter().copied()).max().unwrap_or(0) as usize + 1;
     let mut set = TemplateSet::new(label_names(args.names, classes)?).map_err(|e| e.to_string())?;
-    let file_name = |p: &str| p.rsplit('/').next().unwrap_or(p).to_string();
     for (path, mesh, files, labels) in &loaded {
-        // Exports often share a file name (scene.gltf): such templates are named by their path.
-        let shared = loaded.iter().filter(|l| file_name(l.0) == file_name(path)).count() > 1;
-        let name = if shared { path.to_string() } else { file_name(path) };
+        // Exports often share a file name (scene.gltf): such templates take their folder's too.
+        let shared = loaded.iter().filter(|l| path_tail(l.0, 1) == path_tail(path, 1)).count() > 1;
+        let name = path_tail(path, if shared { 2 } else { 1 });
         set.push(&name, files.clone(), mesh, labels).map_err(|e| e.to_string())?;
     }
     io.write(args.out, &set.to_zip().map_err(|e| e.to_string())?)
+}
+
+/// The last `parts` components of `path` ("eyeglasses/scene.gltf" for 2).
+fn path_tail(path: &str, parts: usize) -> String {
+    let all: Vec<&str> = path.split(['/', '\\']).filter(|c| !c.is_empty()).collect();
+    all[all.len().saturating_sub(parts)..].join("/")
 }
 
 fn report_model(args: &TrainArgs, io: &mut dyn Io) -> Result<(), String> {

@@ -1,10 +1,12 @@
 use super::{label_regions, FaceGraph};
+use crate::mesh::PointIndex;
 
 /// Keeps a label that names a part from spilling out of it: when every seed of a label lies in
 /// one of the file's parts and that part holds no other label's seed (a lens seeded on its own
 /// primitive), a region of that label in another part that holds seeds, none of that label,
-/// and that borders the label's part in `graph`, takes the label its own part's seeds hold most.
-/// A lens welded to its rim otherwise spills across the part border onto a ring of the rim.
+/// and that borders the label's part in `graph`, takes the label of its part's faces nearest it
+/// (by centroid; those not of that label): a lens welded to its rim otherwise spills across the
+/// part border onto a ring of the rim, and a rim's lip met at vertices only is nearest the rim.
 /// Parts without seeds may take any label (a temple seeded on one side only), and so may a
 /// region the label reached through other parts. `part`: #F welded faces' part; `seeds`:
 /// (face, label); `labels`: #F, changed in place.
@@ -14,19 +16,35 @@ pub fn confine_part_labels(graph: &FaceGraph, part: &[u32], seeds: &[(usize, u32
     let mut count = vec![vec![0usize; classes]; parts];
     seeds.iter().for_each(|&(f, l)| count[part[f] as usize][l as usize] += 1);
     let home: Vec<Option<usize>> = (0..classes).map(|l| home_part(&count, l)).collect();
-    let most: Vec<Option<u32>> = count.iter().map(|c| (0..classes).filter(|&l| c[l] > 0).max_by_key(|&l| (c[l], std::cmp::Reverse(l))).map(|l| l as u32)).collect();
+    let seeded: Vec<bool> = count.iter().map(|c| c.iter().any(|&n| n > 0)).collect();
     let keys: Vec<u32> = (0..labels.len()).map(|f| part[f] * classes as u32 + labels[f]).collect();
     let (region, regions) = label_regions(graph, &keys);
     let mut members = vec![Vec::new(); regions];
     (0..labels.len()).for_each(|f| members[region[f] as usize].push(f));
     for faces in members {
         let (p, l) = (part[faces[0]] as usize, labels[faces[0]] as usize);
-        let (Some(h), Some(m)) = (home[l], most[p]) else { continue };
+        let Some(h) = home[l] else { continue };
         let borders_home = || faces.iter().any(|&f| graph.neighbours[f].iter().any(|&(g, _)| part[g as usize] as usize == h));
-        if h != p && count[p][l] == 0 && borders_home() {
-            faces.iter().for_each(|&f| labels[f] = m);
+        if h != p && seeded[p] && count[p][l] == 0 && borders_home() {
+            if let Some(m) = nearest_other_label(graph, part, labels, &faces) {
+                faces.iter().for_each(|&f| labels[f] = m);
+            }
         }
     }
+}
+
+/// The label most of `faces` (one region, one part, one label) find on their part's nearest
+/// face of another label, if their part has any.
+fn nearest_other_label(graph: &FaceGraph, part: &[u32], labels: &[u32], faces: &[usize]) -> Option<u32> {
+    let (p, l) = (part[faces[0]], labels[faces[0]]);
+    let others: Vec<usize> = (0..labels.len()).filter(|&f| part[f] == p && labels[f] != l).collect();
+    if others.is_empty() {
+        return None;
+    }
+    let tree = PointIndex::new(&others.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
+    let mut votes = std::collections::HashMap::<u32, usize>::new();
+    faces.iter().for_each(|&f| *votes.entry(labels[others[tree.nearest(graph.centroids[f])]]).or_default() += 1);
+    votes.into_iter().max_by_key(|&(label, n)| (n, std::cmp::Reverse(label))).map(|(label, _)| label)
 }
 
 /// The one part holding every seed of `label` and no other label's, if there is one.

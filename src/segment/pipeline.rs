@@ -3,7 +3,7 @@ use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{part_of_faces, LoadedMesh};
+use crate::mesh::{lens_faces, part_of_faces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -42,6 +42,7 @@ pub struct Segmenter {
     core_steps: OnceLock<CreaseSteps>,
     surface_steps: OnceLock<CreaseSteps>,
     basis: OnceLock<SpectralBasis>,
+    face_parts: OnceLock<Vec<u32>>,
 }
 
 impl Segmenter {
@@ -50,7 +51,7 @@ impl Segmenter {
         let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), face_parts: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -177,10 +178,22 @@ impl Segmenter {
         let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
         let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
         let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
-        let part = part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize));
-        label_part_fragments(&self.graph, &part, &self.areas, seeds, &mut labels);
-        confine_part_labels(&self.graph, &part, seeds, &mut labels);
+        let part = self.face_parts();
+        label_part_fragments(&self.graph, part, &self.areas, seeds, &mut labels);
+        confine_part_labels(&self.graph, part, seeds, &mut labels);
         Ok(labels)
+    }
+
+    /// #F: the part of each welded face, the file's (glTF primitives, OBJ objects); a file of
+    /// one part (STL, OFF, an export merged into one mesh) is split where its lenses are found
+    /// by shape (`lens_faces`): 1 on a lens, 0 elsewhere.
+    fn face_parts(&self) -> &[u32] {
+        self.face_parts.get_or_init(|| {
+            if self.mesh.parts.len() > 1 {
+                return part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize));
+            }
+            lens_faces(&self.mesh).into_iter().map(u32::from).collect()
+        })
     }
 
     /// The default method from `cores` on: walk and cut, then again across the border band.

@@ -182,6 +182,14 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
     let (ten, three) = (ten_sum / 3.0, three_sum / 3.0);
     // At 10 seeds sport-b307's lens spilled onto a ring of its front's part (0.972; mean 0.9907).
     assert!(ten >= 0.995 && three >= 0.99, "mean {ten} / {three}");
+    // The same frames as an STL export holds them, one part: the lenses found by shape stand
+    // for the parts (sport-b307 was 0.941 / 0.934, its rim's lip taken by the lens).
+    for (name, (s, truth)) in &frames {
+        let s = Segmenter::new(lunette::evaluate::without_structure(s.mesh.clone()), &EigsOptions::default());
+        let (ten, three) = (score(&s, truth, 10, 3, Method::Default), score(&s, truth, 3, 1, Method::Default));
+        eprintln!("{name}, one part: {ten:.4} / {three:.4}");
+        assert!(ten >= 0.99 && three >= 0.98, "{name}, one part: {ten} / {three}");
+    }
 }
 
 /// A row of `count` faces, each joined to the next.
@@ -206,6 +214,12 @@ fn a_label_seeded_only_on_its_own_part_does_not_spill_into_a_seeded_neighbour() 
     let part_far = [0, 0, 0, 1, 1, 3, 3, 3];
     confine_part_labels(&graph, &part_far, &[(1, 2), (3, 1), (6, 1)], &mut far);
     assert_eq!(far, vec![2, 2, 2, 1, 1, 2, 2, 2]);
+    // The part's label nearest the spill, not its most seeded (a part of a whole frame, as the
+    // rest of a file without parts around its lenses, holds the temples' seeds too).
+    let graph9 = row_graph(9);
+    let mut nearest = vec![2, 2, 2, 2, 1, 1, 1, 0, 0];
+    confine_part_labels(&graph9, &[0, 0, 0, 1, 1, 1, 1, 1, 1], &[(1, 2), (5, 1), (7, 0), (8, 0)], &mut nearest);
+    assert_eq!(nearest, vec![2, 2, 2, 1, 1, 1, 1, 0, 0]);
     // A label seeded in two parts, or sharing its part with another label's seed, names no part.
     for seeds in [vec![(1, 2), (6, 2), (5, 1)], vec![(1, 2), (2, 1), (5, 1)]] {
         let mut kept = vec![2, 2, 2, 2, 1, 1, 2, 2];
