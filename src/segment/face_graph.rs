@@ -1,6 +1,6 @@
 use crate::mesh::NO_FACE;
 use crate::mesh::trimesh::{cross, dot, norm, sub};
-use crate::mesh::{part_of_faces, LoadedMesh};
+use crate::mesh::LoadedMesh;
 
 /// The dual graph of a mesh: faces joined across manifold edges, weighted by how smoothly the
 /// surface continues there (Lai et al. 2008), so that walks and labels stop at creases.
@@ -37,13 +37,12 @@ const PART_BORDER_LENGTH: f64 = 0.1;
 
 /// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral
 /// distance, η = 1 across concave edges and `convex_factor` across convex ones, and lower
-/// still across a border between two of the file's parts.
-pub fn face_graph(mesh: &LoadedMesh, convex_factor: f64) -> FaceGraph {
+/// still across a border between two parts (`part`, #F: `face_parts`).
+pub fn face_graph(mesh: &LoadedMesh, part: &[u32], convex_factor: f64) -> FaceGraph {
     let m = &mesh.welded.mesh;
     let outward = outward_signs(mesh);
     let normals: Vec<[f64; 3]> = m.normals().into_iter().zip(&outward).map(|(n, &s)| n.map(|c| c * s)).collect();
     let centroids = m.centroids();
-    let part = part_of_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize));
     let mut pairs: Vec<(u32, u32, f64, f64, bool)> = Vec::new();
     for (f, across) in mesh.topology.face_neighbours.iter().enumerate() {
         let corners = m.corners(f);

@@ -1,9 +1,9 @@
-use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{lens_faces, part_of_faces, LoadedMesh};
+use crate::mesh::{part_of_faces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -42,16 +42,20 @@ pub struct Segmenter {
     core_steps: OnceLock<CreaseSteps>,
     surface_steps: OnceLock<CreaseSteps>,
     basis: OnceLock<SpectralBasis>,
-    face_parts: OnceLock<Vec<u32>>,
+    /// #F: each face's part as the part rules see it (`face_parts`).
+    parts: Vec<u32>,
 }
 
 impl Segmenter {
     /// The face graph of `mesh`; its spectrum (k = `options.k`) waits until a method needs it.
     pub fn new(mesh: LoadedMesh, options: &EigsOptions) -> Self {
-        let graph = face_graph(&mesh, CREASE_CONVEX_FACTOR);
+        let parts = face_parts(&mesh);
+        // The graph prices the file's own borders only: the lenses' found by shape as well cost
+        // sport-b307 without parts its end pieces at 5 seeds (docs/segmentation.md).
+        let graph = face_graph(&mesh, &file_parts(&mesh), CREASE_CONVEX_FACTOR);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), face_parts: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -157,7 +161,7 @@ impl Segmenter {
         let labels = match method {
             Method::Report => argmax(&self.classify(self.abs_features()?, seeds, classes)),
             Method::RandomWalk => {
-                let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, LAI_CONVEX_FACTOR));
+                let graph = self.lai_graph.get_or_init(|| face_graph(&self.mesh, &file_parts(&self.mesh), LAI_CONVEX_FACTOR));
                 argmax(&random_walk(graph, seeds, classes)?)
             }
             Method::Default => self.walk_and_shorten(seeds, classes)?,
@@ -178,22 +182,10 @@ impl Segmenter {
         let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
         let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
         let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
-        let part = self.face_parts();
-        label_part_fragments(&self.graph, part, &self.areas, seeds, &mut labels);
-        confine_part_labels(&self.graph, part, seeds, &mut labels);
+        label_part_fragments(&self.graph, &self.parts, &self.areas, seeds, &mut labels);
+        confine_part_labels(&self.graph, &self.parts, seeds, &mut labels);
+        keep_parts_to_their_label(&self.graph, &self.parts, seeds, &mut labels);
         Ok(labels)
-    }
-
-    /// #F: the part of each welded face, the file's (glTF primitives, OBJ objects); a file of
-    /// one part (STL, OFF, an export merged into one mesh) is split where its lenses are found
-    /// by shape (`lens_faces`): 1 on a lens, 0 elsewhere.
-    fn face_parts(&self) -> &[u32] {
-        self.face_parts.get_or_init(|| {
-            if self.mesh.parts.len() > 1 {
-                return part_of_faces(&self.mesh.parts, self.mesh.welded.input_face.iter().map(|&f| f as usize));
-            }
-            lens_faces(&self.mesh).into_iter().map(u32::from).collect()
-        })
     }
 
     /// The default method from `cores` on: walk and cut, then again across the border band.
@@ -253,4 +245,9 @@ fn confident_cores(p: &DMatrix<f64>, classes: usize, fraction: f64) -> Vec<(usiz
         out.extend(faces.into_iter().map(|(f, _)| (f, label)));
     }
     out
+}
+
+/// #F: each welded face's part in the file (all 0 for a file of one part).
+fn file_parts(mesh: &LoadedMesh) -> Vec<u32> {
+    part_of_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize))
 }

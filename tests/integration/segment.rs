@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, confine_part_labels, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -115,7 +115,7 @@ fn bad_seeds_get_typed_errors() {
 fn crease_distances_are_shortest_paths() {
     let frame = generate_frame(&FrameParams { resolution: 40, ..Default::default() });
     let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
-    let graph = face_graph(&mesh, 0.02);
+    let graph = face_graph(&mesh, &lunette::segment::face_parts(&mesh), 0.02);
     let detour = 0.05;
     let sources = [0, graph.neighbours.len() / 2];
     let d = crease_distance(&CreaseSteps::new(&graph, detour), &sources);
@@ -187,8 +187,10 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
     for (name, (s, truth)) in &frames {
         let s = Segmenter::new(lunette::evaluate::without_structure(s.mesh.clone()), &EigsOptions::default());
         let (ten, three) = (score(&s, truth, 10, 3, Method::Default), score(&s, truth, 3, 1, Method::Default));
-        eprintln!("{name}, one part: {ten:.4} / {three:.4}");
-        assert!(ten >= 0.99 && three >= 0.98, "{name}, one part: {ten} / {three}");
+        // At 20 seeds the front's border seeds carried it into sport-b307's lens (0.926).
+        let twenty = score(&s, truth, 20, 5, Method::Default);
+        eprintln!("{name}, one part: {ten:.4} / {three:.4}, 20 seeds {twenty:.4}");
+        assert!(ten >= 0.99 && three >= 0.98 && twenty >= 0.99, "{name}, one part: {ten} / {three} / {twenty}");
     }
 }
 
@@ -225,6 +227,28 @@ fn a_label_seeded_only_on_its_own_part_does_not_spill_into_a_seeded_neighbour() 
         let mut kept = vec![2, 2, 2, 2, 1, 1, 2, 2];
         confine_part_labels(&graph, &part, &seeds, &mut kept);
         assert_eq!(kept, vec![2, 2, 2, 2, 1, 1, 2, 2], "{seeds:?}");
+    }
+}
+
+#[test]
+fn a_part_seeded_with_one_label_keeps_what_spilled_into_it_from_another() {
+    // Faces 0–7 in a row: part 0 (faces 0–4) seeded as front (0) and temple (1), part 1 (5–7) a
+    // lens seeded only as lens (2). The walk from front carried front onto faces 5 and 6.
+    let graph = row_graph(8);
+    let part = [0, 0, 0, 0, 0, 1, 1, 1];
+    let mut labels = vec![1, 1, 0, 0, 0, 0, 0, 2];
+    keep_parts_to_their_label(&graph, &part, &[(0, 1), (3, 0), (7, 2)], &mut labels);
+    assert_eq!(labels, vec![1, 1, 0, 0, 0, 2, 2, 2]);
+    // A seed of the spill's label in the part (on the spill or beside it), or a region not
+    // reached across the part's border: kept.
+    for (seeds, labels, part) in [
+        (vec![(0, 1), (3, 0), (5, 0), (7, 2)], vec![1, 1, 0, 0, 0, 0, 0, 2], part),
+        (vec![(0, 1), (3, 0), (6, 0), (7, 2)], vec![1, 1, 0, 0, 0, 0, 0, 2], part),
+        (vec![(0, 1), (3, 0), (7, 2)], vec![1, 1, 0, 0, 0, 2, 0, 2], part),
+    ] {
+        let mut kept = labels.clone();
+        keep_parts_to_their_label(&graph, &part, &seeds, &mut kept);
+        assert_eq!(kept, labels, "{seeds:?}");
     }
 }
 
