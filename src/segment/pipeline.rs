@@ -3,7 +3,7 @@ use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{part_of_faces, LoadedMesh};
+use crate::mesh::{mirror_pieces, part_of_faces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -202,7 +202,7 @@ impl Segmenter {
     /// graph cut (`fixed` faces keep their label), seedless islands merged.
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
-        label_unreached(&mut p, &self.graph, &self.areas, || self.mesh.face_pieces());
+        label_unreached(&mut p, &self.graph, &self.areas, || (self.mesh.face_pieces(), mirror_pieces(&self.mesh, &self.areas)));
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);

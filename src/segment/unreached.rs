@@ -9,8 +9,11 @@ use std::collections::{HashMap, VecDeque};
 /// link to one, one label for all of them in each connected piece (`pieces()`, #F, asked for
 /// only then) — the one their nearest labelled faces by centroid give most of their area
 /// (`areas`, #F) — so that no piece takes a label by accident and none is split between two (a
-/// temple half front where it nears the hinge). Returns how many faces were labelled that way.
-pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], pieces: impl FnOnce() -> Vec<usize>) -> usize {
+/// temple half front where it nears the hinge); a piece whose mirror image across the frame's
+/// plane of symmetry was reached takes instead the label most of its partner's area holds (a
+/// temple seeded on one side only). `structure()` gives #F pieces and, per piece, its mirror
+/// partner (`mirror_pieces`). Returns how many faces were labelled that way.
+pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], structure: impl FnOnce() -> (Vec<usize>, Vec<Option<usize>>)) -> usize {
     let mut label: Vec<Option<usize>> = (0..p.nrows()).map(|f| (p.row(f).sum() > UNREACHED).then(|| most_probable(p, f))).collect();
     let unreached = label.iter().filter(|l| l.is_none()).count();
     if unreached == 0 || unreached == label.len() {
@@ -21,13 +24,21 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], p
     if labelled.len() < label.len() {
         let tree = PointIndex::new(&labelled.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
         // Each face's nearest labelled face votes with its area: the piece is one part.
-        let group = unreached_groups(graph, &label, &pieces());
+        let (pieces, mirrors) = structure();
+        let group = unreached_groups(graph, &label, &pieces);
         let mut votes = HashMap::<usize, Vec<f64>>::new();
         for f in (0..label.len()).filter(|&f| label[f].is_none()) {
             let nearest = label[labelled[tree.nearest(graph.centroids[f])]].unwrap_or(0);
             votes.entry(group[f]).or_insert_with(|| vec![0.0; p.ncols()])[nearest] += areas[f];
         }
-        let most: HashMap<usize, usize> = votes.into_iter().map(|(k, v)| (k, (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0))).collect();
+        let held = labels_held(&label, &pieces, areas, p.ncols());
+        let mut most: HashMap<usize, usize> = votes.into_iter().map(|(k, v)| (k, largest(&v))).collect();
+        // A group below the pieces' count is a whole piece no walk reached.
+        for (k, l) in most.iter_mut().filter(|(&k, _)| k < mirrors.len()) {
+            if let Some(j) = mirrors[*k].filter(|&j| held.get(j).is_some_and(|h| h.iter().any(|&a| a > 0.0))) {
+                *l = largest(&held[j]);
+            }
+        }
         for (f, l) in label.iter_mut().enumerate().filter(|(_, l)| l.is_none()) {
             *l = most.get(&group[f]).copied();
         }
@@ -39,6 +50,19 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], p
         }
     }
     unreached
+}
+
+/// Per piece (#P), the area each label holds on it among the labelled faces.
+fn labels_held(label: &[Option<usize>], pieces: &[usize], areas: &[f64], classes: usize) -> Vec<Vec<f64>> {
+    let mut held = vec![vec![0.0; classes]; pieces.iter().max().map_or(0, |&k| k + 1)];
+    for f in (0..label.len()).filter(|&f| label[f].is_some()) {
+        held[pieces[f]][label[f].unwrap_or(0)] += areas[f];
+    }
+    held
+}
+
+fn largest(v: &[f64]) -> usize {
+    (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])).unwrap_or(0)
 }
 
 /// Breadth-first from the labelled faces: each unlabelled face it reaches takes the label of

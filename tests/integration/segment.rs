@@ -287,6 +287,20 @@ fn a_piece_no_seed_reaches_takes_one_label() {
 }
 
 #[test]
+fn a_temple_seeded_on_one_side_only_labels_its_mirror_image() {
+    // One click per part: the plastic sunglasses' other temple, a piece no walk reaches, took
+    // its nearest labelled faces' label, the front's at the hinge (0.17 of the surface).
+    let (s, truth) = plastic_sunglasses();
+    for s in [Segmenter::new(s.mesh.clone(), &EigsOptions::default()), Segmenter::new(lunette::evaluate::without_structure(s.mesh.clone()), &EigsOptions::default())] {
+        let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 1, 0);
+        let labels = s.segment(&seeds, 5, Method::Default).unwrap();
+        let temple: f64 = (0..truth.len()).filter(|&f| truth[f] == 0).map(|f| s.areas[f]).sum();
+        let right: f64 = (0..truth.len()).filter(|&f| truth[f] == 0 && labels[f] == 0).map(|f| s.areas[f]).sum();
+        assert!(right / temple > 0.99, "{} parts: {:.4} of the temples' area is temple", s.mesh.parts.len(), right / temple);
+    }
+}
+
+#[test]
 fn a_piece_no_seed_reaches_takes_the_nearest_labelled_piece() {
     let (s, truth) = plastic_sunglasses();
     // Seeds on everything but the hardware (label 4): its pieces must not take a label by
@@ -391,6 +405,11 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
     let neighbours = vec![vec![(1, 1.0)], vec![(0, 1.0)], vec![], vec![]];
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
-    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], || vec![0, 0, 1, 2]), 2);
+    let walked = p.clone();
+    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], || (vec![0, 0, 1, 2], vec![None; 3])), 2);
     assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
+    // Face 3's piece the mirror image of faces 0–1's: it takes their label, not its neighbour's.
+    let mut p = walked;
+    label_unreached(&mut p, &graph, &[1.0; 4], || (vec![0, 0, 1, 2], vec![Some(2), None, Some(0)]));
+    assert_eq!(argmax(&p), vec![0, 0, 1, 0]);
 }
