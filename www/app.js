@@ -309,7 +309,7 @@ function showParts(mesh) {
   });
 }
 
-/** After labels: says how many pieces no seed touched (they took the nearest piece's label). */
+/** After labels: says how many pieces no seed touched (they took their mirror image's or the nearest piece's label). */
 function showUnseeded() {
   const ids = new Set(pieces.unseededPieces(state.pieces, [state.seeds, state.carried]));
   const total = new Set(state.pieces).size;
@@ -317,7 +317,7 @@ function showUnseeded() {
   state.highlight = null;
   $('#show-unseeded').setAttribute('aria-pressed', 'false');
   $('#unseeded').hidden = ids.size === 0;
-  $('#unseeded-text').textContent = `${ids.size} of ${total} pieces had no seed and took the label of the nearest piece: check them.`;
+  $('#unseeded-text').textContent = `${ids.size} of ${total} pieces had no seed and took the label of their mirror image or the nearest piece: check them.`;
 }
 
 function segment() {
