@@ -424,14 +424,22 @@ async function exportTemplates() {
 /** "Import library": adds each template of a library file, its spectrum computed once. */
 async function importTemplates(file) {
   const bytes = await file.arrayBuffer();
-  let count = 0;
+  let count = 0, held = 0;
   const finish = () => { state.importing = null; setProgress(null); $('#cancel').hidden = true; };
   $('#cancel').hidden = false;
   say(`Importing the templates of ${file.name}…`);
   state.importing = importLibrary(bytes, {
     progress: setProgress,
-    async template(t) { await library.add(t); count += 1; await renderTemplates(); },
-    done() { finish(); say(`Imported ${count} templates from ${file.name} (${$('#templates').children.length} in the library).`); },
+    async template(t) {
+      // Importing the same file twice keeps each template once.
+      if (await library.holds(t)) { held += 1; return; }
+      await library.add(t); count += 1; await renderTemplates();
+    },
+    done() {
+      finish();
+      const already = held ? `; ${held} already there, kept once` : '';
+      say(`Imported ${count} templates from ${file.name} (${$('#templates').children.length} in the library${already}).`);
+    },
     failed(message) { finish(); warn(`${file.name}: ${message}${count ? ` (the ${count} templates before it were imported)` : ''}`); },
   });
   state.importing.done = () => count;

@@ -41,6 +41,18 @@ export async function remove(id) {
   await store.remove(entryKey(id));
 }
 
+/** Whether the library already holds `template` ({file, faces, labels, result}): the same
+ *  file's faces with the same labels, whatever it is named. */
+export async function holds(template) {
+  const entries = ((await store.load(LIST)) ?? []).filter((e) => e.file === template.file && e.faces === template.faces);
+  const same = (a, b) => a.length === b.length && a.every((x, i) => x === b[i]);
+  for (const e of entries) {
+    const full = await store.load(entryKey(e.id));
+    if (full && same(full.labels, template.labels) && same(full.result, template.result)) return true;
+  }
+  return false;
+}
+
 /** Every template whole (files, labels, spectrum), for a transfer. */
 export async function loadAll() {
   const entries = (await store.load(LIST)) ?? [];

@@ -282,6 +282,8 @@ async function throughLibraryFile(page, list) {
   await page.locator('#library-file').setInputFiles({ name: 'shop.zip', mimeType: 'application/zip', buffer: fs.readFileSync(file) });
   await page.getByRole('status').filter({ hasText: 'Imported 2 templates from shop.zip (2 in the library)' }).waitFor({ timeout: 60000 });
   assert.deepEqual(await list.allTextContents().then((t) => t.map((x) => x.startsWith('41.off') || x.startsWith('round frame'))), [true, true]);
+  await page.locator('#library-file').setInputFiles({ name: 'again.zip', mimeType: 'application/zip', buffer: fs.readFileSync(file) });
+  await page.getByRole('status').filter({ hasText: 'Imported 0 templates from again.zip (2 in the library; 2 already there, kept once)' }).waitFor({ timeout: 60000 });
 }
 
 test('a library of two PSB frames labels a third; a click where it is wrong corrects it', async () => {
