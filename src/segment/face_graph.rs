@@ -37,7 +37,7 @@ const PART_BORDER_LENGTH: f64 = 0.1;
 
 /// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral
 /// distance, η = 1 across concave edges and `convex_factor` across convex ones, and lower
-/// still across a border between two parts (`part`, #F: `face_parts`).
+/// still across a border between two parts (`part`, #F: the file's, `part_of_faces`).
 pub fn face_graph(mesh: &LoadedMesh, part: &[u32], convex_factor: f64) -> FaceGraph {
     let m = &mesh.welded.mesh;
     let outward = outward_signs(mesh);

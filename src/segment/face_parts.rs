@@ -1,6 +1,6 @@
 use crate::mesh::{lens_faces, part_of_faces, LoadedMesh};
 
-/// #F: the part of each welded face of `mesh` that segmentation keeps borders at — the file's
+/// #F: the part of each welded face of `mesh` as the default method's part rules see it — the file's
 /// (glTF primitives, OBJ objects) when it has two or more; else, for a file of one part (STL,
 /// OFF, an export merged into one mesh), 1 on the lenses found by shape (`lens_faces`) and 0
 /// elsewhere, so that such an export of a frame is divided where its parts' file would be.

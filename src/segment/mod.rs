@@ -32,7 +32,7 @@ pub use error::SegmentError;
 pub use face_parts::face_parts;
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use graph_cut::shorten_borders;
-pub use label_regions::label_regions;
+pub use label_regions::{label_regions, part_label_regions};
 pub use max_flow::FlowNetwork;
 pub use method::Method;
 pub use nearest_seed_cores::{core_steps, nearest_seed_cores};

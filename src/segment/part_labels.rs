@@ -1,8 +1,8 @@
-use super::{label_regions, FaceGraph};
+use super::{part_label_regions, FaceGraph};
 use crate::mesh::PointIndex;
 
 /// Keeps a label that names a part from spilling out of it: when every seed of a label lies in
-/// one of the file's parts and that part holds no other label's seed (a lens seeded on its own
+/// one part (`face_parts`: the file's, or a file's lenses) and that part holds no other label's seed (a lens seeded on its own
 /// primitive), a region of that label in another part that holds seeds, none of that label,
 /// and that borders the label's part in `graph`, takes the label of its part's faces nearest it
 /// (by centroid; those not of that label): a lens welded to its rim otherwise spills across the
@@ -17,10 +17,7 @@ pub fn confine_part_labels(graph: &FaceGraph, part: &[u32], seeds: &[(usize, u32
     seeds.iter().for_each(|&(f, l)| count[part[f] as usize][l as usize] += 1);
     let home: Vec<Option<usize>> = (0..classes).map(|l| home_part(&count, l)).collect();
     let seeded: Vec<bool> = count.iter().map(|c| c.iter().any(|&n| n > 0)).collect();
-    let keys: Vec<u32> = (0..labels.len()).map(|f| part[f] * classes as u32 + labels[f]).collect();
-    let (region, regions) = label_regions(graph, &keys);
-    let mut members = vec![Vec::new(); regions];
-    (0..labels.len()).for_each(|f| members[region[f] as usize].push(f));
+    let (members, _) = part_label_regions(graph, part, labels);
     for faces in members {
         let (p, l) = (part[faces[0]] as usize, labels[faces[0]] as usize);
         let Some(h) = home[l] else { continue };

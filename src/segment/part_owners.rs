@@ -1,4 +1,4 @@
-use super::{label_regions, FaceGraph};
+use super::{part_label_regions, FaceGraph};
 
 /// Keeps a part seeded with one label for that label: when every seed in a part carries the same
 /// label (a lens seeded only as lens), a region of another label inside it that holds no seed and
@@ -17,13 +17,9 @@ pub fn keep_parts_to_their_label(graph: &FaceGraph, part: &[u32], seeds: &[(usiz
             _ => Some(None),
         };
     }
-    let classes = labels.iter().map(|&l| l as usize + 1).max().unwrap_or(0) as u32;
-    let keys: Vec<u32> = (0..labels.len()).map(|f| part[f] * classes + labels[f]).collect();
-    let (region, regions) = label_regions(graph, &keys);
-    let mut seeded = vec![false; regions];
+    let (members, region) = part_label_regions(graph, part, labels);
+    let mut seeded = vec![false; members.len()];
     seeds.iter().for_each(|&(f, _)| seeded[region[f] as usize] = true);
-    let mut members = vec![Vec::new(); regions];
-    (0..labels.len()).for_each(|f| members[region[f] as usize].push(f));
     for (r, faces) in members.into_iter().enumerate() {
         let p = part[faces[0]];
         let Some(Some(l)) = owner[p as usize] else { continue };
