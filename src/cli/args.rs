@@ -105,6 +105,7 @@ pub enum Command {
     /// (`--method report`: an MLP on HKS features, known to label new frames worse than
     /// transfer from the same frames, docs/transfer.md; kept as the report's method).
     Train {
+        /// A labelled mesh (repeat for several).
         #[arg(long = "mesh", required = true)]
         meshes: Vec<String>,
         /// One .seg per --mesh, in the same order.
