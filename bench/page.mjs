@@ -65,6 +65,8 @@ try {
   const transferSeconds = await pageSeconds(() => page.getByRole('button', { name: 'Label from templates' }).click(), () => status('Labelled from the template'));
   await loadSeeds(260);
   const correctedSeconds = await segment();
+  // A second frame labelled from the same library, its spectrum done (staff check one frame, then the next).
+  const againTransferSeconds = await pageSeconds(() => page.getByRole('button', { name: 'Label from templates' }).click(), () => status('Labelled from the template'));
   // A catalogue: three frames opened at once, labelled from the same template.
   const catalogue = [170, 200, 230].map(generated);
   await seconds(() => page.locator('#file').setInputFiles(catalogue), () => status('Opened 3 frames'));
@@ -85,6 +87,7 @@ try {
     `| save a 150-resolution frame as template (waits for its spectrum) | ${saveSeconds.toFixed(2)} |`,
     `| label the ${faces}-face frame from that template, right after the re-segment | ${transferSeconds.toFixed(2)} |`,
     `| Segment with 30 seeds and the carried ones | ${correctedSeconds.toFixed(2)} |`,
+    `| label from the template again, the frame's spectrum done | ${againTransferSeconds.toFixed(2)} |`,
     `| open three frames (resolution 170, 200, 230) at once, then "Label all from templates" | ${catalogueSeconds.toFixed(2)} |`,
     '',
     `Orbit + redraw of the ${bigFaces}-face frame: ${ms.toFixed(1)} ms per frame (${(1000 / ms).toFixed(1)} frames/s).`,

@@ -34,8 +34,8 @@ const state = {
   pieces: null, faceParts: null, pieceFaces: null, highlight: null,
   // Frames opened together ({frames, current}), and the labelling of all of them while it runs.
   catalogue: { frames: [], current: -1 }, labelling: null, catalogueFaults: {},
-  // A library file being imported ({cancel(), done()}).
-  importing: null,
+  // A library file being imported ({cancel(), done()}); the template ids the worker holds prepared.
+  importing: null, workerTemplates: null,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -201,6 +201,7 @@ function setProgress(stage, fraction) {
 
 function startWorker() {
   state.worker?.terminate();
+  state.workerTemplates = null;
   state.workerReady = false;
   state.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   state.worker.onmessage = ({ data }) => {
@@ -212,6 +213,7 @@ function startWorker() {
       showUnseeded(); renderResult(); paint(); persist(); say('Segmented.');
       frames.setFrameStatus({ status: 'checked' });
     } else if (data.type === 'transferred') {
+      state.workerTemplates = data.key;
       checkpoint();
       state.labels = state.transferNames;
       state.seeds = new Map();
@@ -374,9 +376,14 @@ async function saveTemplate() {
   }
 }
 
-/** The library's templates, or null (and a message) when there are none or they disagree. */
+/** The library's templates whole, or null (and a message) when there are none or they disagree. */
 async function usableTemplates() {
-  const templates = await library.loadAll();
+  return (await usableEntries()) ? library.loadAll() : null;
+}
+
+/** The library's list, or null (and a message) when it is empty or its labels disagree. */
+async function usableEntries() {
+  const templates = await library.list();
   if (templates.length === 0) { warn('No template yet: segment a frame and press "Save as template" first.'); return null; }
   const names = JSON.stringify(templates[0].labels);
   const odd = templates.filter((t) => JSON.stringify(t.labels) !== names);
@@ -389,8 +396,8 @@ async function usableTemplates() {
 }
 
 async function labelFromTemplates() {
-  const templates = await usableTemplates();
-  if (!templates) return;
+  const entries = await usableEntries();
+  if (!entries) return;
   $('#cancel').hidden = false;
   state.started = performance.now();
   const request = ++state.requests;
@@ -400,9 +407,15 @@ async function labelFromTemplates() {
     setProgress(null); $('#cancel').hidden = true; warn(error.message); return;
   }
   if (request !== state.requests) return;
-  state.transferNames = [...templates[0].labels];
+  state.transferNames = [...entries[0].labels];
   setProgress('templates', 0);
-  state.worker.postMessage({ type: 'transfer', templates, classes: templates[0].labels.length });
+  // The worker keeps the templates of its last transfer prepared: they are sent only when the
+  // library changed since, or the worker is new.
+  const key = entries.map((e) => e.id).join(' ');
+  const templates = state.workerTemplates === key ? null : await library.loadAll();
+  if (request !== state.requests) return;
+  state.workerTemplates = null;
+  state.worker.postMessage({ type: 'transfer', templates, key, classes: entries[0].labels.length });
 }
 
 /** "Export library": the library's templates as one file, downloaded. */

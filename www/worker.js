@@ -3,7 +3,8 @@
 // Messages in: {type: 'open', names, contents} | {type: 'sample', resolution} (prepare a mesh) |
 // {type: 'spectrum', source} (the spectrum worker: prepare `source`, compute its spectrum, post
 // it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
-// carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'transfer', templates, classes} |
+// carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'transfer', templates, key,
+// classes} (templates left out: those of the last transfer, if its key is the same) |
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker) |
 // {type: 'export-library', templates, labels} | {type: 'import-library', bytes} (a library file's).
@@ -50,17 +51,25 @@ function templateLibrary(templates, classes) {
   return library;
 }
 
-function transfer({ templates, classes }) {
+/** The library of the last transfer and the template ids it was made of: staff label frame
+ *  after frame from one library, which is prepared once. */
+let transferLibrary = null;
+let transferKey = null;
+
+function transfer({ templates, key, classes }) {
   if (!prepared) throw new Error('the mesh is still being prepared');
-  const library = templateLibrary(templates, classes);
-  try {
-    withSpectrum(prepared, null, 'spectrum');
-    progress('transfer', 0.5);
-    const out = prepared.transfer_from(library);
-    postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: templates.length });
-  } finally {
-    library.free();
+  if (!templates && key !== transferKey) throw new Error('the templates are no longer prepared: label from them again');
+  if (templates) {
+    transferLibrary?.free();
+    transferLibrary = null;
+    transferKey = null;
+    transferLibrary = templateLibrary(templates, classes);
+    transferKey = key;
   }
+  withSpectrum(prepared, null, 'spectrum');
+  progress('transfer', 0.5);
+  const out = prepared.transfer_from(transferLibrary);
+  postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: transferLibrary.len(), key });
 }
 
 /** The catalogue's templates, prepared once for every frame it labels. */

@@ -323,6 +323,10 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   const corrected = agreement(await page.evaluate(() => window.lunette.seg()), truth);
   console.log(`48 from 41 and 42: ${transferred.toFixed(4)}, after one correction ${corrected.toFixed(4)} (${wrong.length} wrong faces before)`);
   assert.ok(corrected > transferred, `one correction: ${transferred.toFixed(4)} → ${corrected.toFixed(4)}`);
+  // Labelled again, from the templates the worker kept prepared: the same labels.
+  await page.getByRole('button', { name: 'Label from templates' }).click();
+  await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor({ timeout: 120000 });
+  assert.deepEqual(await page.evaluate(() => window.lunette.seg()), labels);
   // The library survives a reload.
   await page.reload();
   await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
