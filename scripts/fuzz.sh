@@ -7,7 +7,7 @@ export PATH="$HOME/.cargo/bin:$PATH"
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 seconds="${FUZZ_SECONDS:-30}"
-targets="${FUZZ_TARGETS:-parse_gltf parse_off parse_obj parse_stl parse_ply seeds_json model_json pipeline}"
+targets="${FUZZ_TARGETS:-parse_gltf parse_off parse_obj parse_stl parse_ply seeds_json model_json template_set pipeline}"
 for target in $targets; do
   mkdir -p "fuzz/corpus/$target"
   echo "== fuzz $target (${seconds} s)"
