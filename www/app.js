@@ -2,8 +2,7 @@
 // segments, and the result colours the mesh. Nothing leaves the page.
 import init, { open_mesh, sample_frame, View } from './pkg/lunette.js';
 import * as store from './store.js';
-import * as library from './templates.js';
-import { exportLibrary, importLibrary } from './library-file.js';
+import * as templates from './templates-panel.js';
 import { GREY, labelColour, colourOf } from './colours.js';
 import { SpectrumJob } from './spectrum.js';
 import * as pieces from './pieces.js';
@@ -355,135 +354,6 @@ function download(bytes, name, type) {
 
 const baseName = () => (state.mesh.summary().file || 'mesh').replace(/\.[^.]*$/, '');
 
-async function saveTemplate() {
-  if (!state.result) { warn('Segment first: a template needs labels.'); return; }
-  const { mesh, result, labels, source } = state;
-  const file = mesh.summary().file;
-  // The save goes on if another mesh is opened meanwhile: its spectrum job is kept for it.
-  const job = state.spectrum;
-  job.keep = true;
-  try {
-    say(`Saving ${file} as a template…`);
-    state.awaitingSpectrum = true;
-    const spectrum = await job.ready.finally(() => { state.awaitingSpectrum = false; });
-    setProgress(null);
-    await library.add({ name: file, file, faces: result.length, labels: [...labels], result: [...result], source, spectrum });
-    await renderTemplates();
-    say(`Saved ${file} as a template (${$('#templates').children.length} in the library).`);
-  } catch (error) {
-    setProgress(null);
-    warn(`Could not save the template: ${error.message ?? error}`);
-  }
-}
-
-/** The library's templates whole, or null (and a message) when there are none or they disagree. */
-async function usableTemplates() {
-  return (await usableEntries()) ? library.loadAll() : null;
-}
-
-/** The library's list, or null (and a message) when it is empty or its labels disagree. */
-async function usableEntries() {
-  const templates = await library.list();
-  if (templates.length === 0) { warn('No template yet: segment a frame and press "Save as template" first.'); return null; }
-  const names = JSON.stringify(templates[0].labels);
-  const odd = templates.filter((t) => JSON.stringify(t.labels) !== names);
-  if (odd.length > 0) {
-    warn(`The templates must name the same labels: ${templates[0].name} has ${templates[0].labels.join(', ')}, but ${odd.map((t) => `${t.name} has ${t.labels.join(', ')}`).join('; ')}. Remove or relabel one.`);
-    return null;
-  }
-  warn('');
-  return templates;
-}
-
-async function labelFromTemplates() {
-  const entries = await usableEntries();
-  if (!entries) return;
-  $('#cancel').hidden = false;
-  state.started = performance.now();
-  const request = ++state.requests;
-  try {
-    await awaitSpectrum();
-  } catch (error) {
-    setProgress(null); $('#cancel').hidden = true; warn(error.message); return;
-  }
-  if (request !== state.requests) return;
-  state.transferNames = [...entries[0].labels];
-  setProgress('templates', 0);
-  // The worker keeps the templates of its last transfer prepared: they are sent only when the
-  // library changed since, or the worker is new.
-  const key = entries.map((e) => e.id).join(' ');
-  const templates = state.workerTemplates === key ? null : await library.loadAll();
-  if (request !== state.requests) return;
-  state.workerTemplates = null;
-  state.worker.postMessage({ type: 'transfer', templates, key, classes: entries[0].labels.length });
-}
-
-/** "Export library": the library's templates as one file, downloaded. */
-async function exportTemplates() {
-  const templates = await usableTemplates();
-  if (!templates) return;
-  try {
-    say(`Writing ${templates.length} templates to one file…`);
-    const bytes = await exportLibrary(templates, setProgress);
-    setProgress(null);
-    download(bytes, 'lunette-templates.zip', 'application/zip');
-    say(`Exported ${templates.length} templates as lunette-templates.zip ("Import library" reads it, as does lunette transfer --templates).`);
-  } catch (error) {
-    setProgress(null);
-    warn(`Could not export the library: ${error.message ?? error}`);
-  }
-}
-
-/** "Import library": adds each template of a library file, its spectrum computed once. */
-async function importTemplates(file) {
-  const bytes = await file.arrayBuffer();
-  let count = 0, held = 0;
-  const finish = () => { state.importing = null; setProgress(null); $('#cancel').hidden = true; };
-  $('#cancel').hidden = false;
-  say(`Importing the templates of ${file.name}…`);
-  state.importing = importLibrary(bytes, {
-    progress: setProgress,
-    async template(t) {
-      // Importing the same file twice keeps each template once.
-      if (await library.holds(t)) { held += 1; return; }
-      await library.add(t); count += 1; await renderTemplates();
-    },
-    done() {
-      finish();
-      const already = held ? `; ${held} already there, kept once` : '';
-      say(`Imported ${count} templates from ${file.name} (${$('#templates').children.length} in the library${already}).`);
-    },
-    failed(message) { finish(); warn(`${file.name}: ${message}${count ? ` (the ${count} templates before it were imported)` : ''}`); },
-  });
-  state.importing.done = () => count;
-}
-
-function cancelImport() {
-  const count = state.importing.done();
-  state.importing.cancel();
-  state.importing = null;
-  setProgress(null);
-  $('#cancel').hidden = true;
-  say(`Import cancelled: ${count} templates were imported.`);
-}
-
-async function renderTemplates() {
-  const entries = await library.list();
-  $('#templates-title').textContent = entries.length ? `Templates (${entries.length})` : 'Templates';
-  library.render($('#templates'), entries, {
-    onRename: async (e) => {
-      const name = window.prompt('Template name', e.name);
-      if (name && name.trim()) { await library.rename(e.id, name.trim()); await renderTemplates(); }
-    },
-    onRemove: async (e) => {
-      if (!window.confirm(`Remove the template ${e.name} from this browser?`)) return;
-      await library.remove(e.id);
-      await renderTemplates();
-      say(`Removed the template ${e.name}.`);
-    },
-  });
-}
-
 function exportGltf() {
   if (!state.result) { warn('Segment first: there are no labels to export yet.'); return; }
   const colors = Uint8Array.from(state.labels.flatMap((_, i) => labelColour(i)));
@@ -545,7 +415,7 @@ function wireControls() {
   $('#frame').addEventListener('click', () => { state.view.frame_model(); draw(); });
   $('#segment').addEventListener('click', segment);
   $('#cancel').addEventListener('click', () => {
-    if (state.importing) { cancelImport(); return; }
+    if (state.importing) { templates.cancelImport(); return; }
     if (state.labelling) { state.labelling.cancel(); state.labelling = null; setProgress(null); $('#cancel').hidden = true; say('Cancelled: the frames labelled so far keep their labels.'); return; }
     state.requests++; startWorker(); setProgress(null); $('#cancel').hidden = true; say('Cancelled.');
   });
@@ -554,15 +424,15 @@ function wireControls() {
   $('#export-labels').addEventListener('click', exportLabels);
   $('#clear').addEventListener('click', () => { checkpoint(); state.seeds.clear(); state.carried.clear(); state.transferred = null; paint(); persist(); });
   $('#export-gltf').addEventListener('click', exportGltf);
-  $('#save-template').addEventListener('click', saveTemplate);
-  $('#export-library').addEventListener('click', exportTemplates);
+  $('#save-template').addEventListener('click', templates.saveTemplate);
+  $('#export-library').addEventListener('click', templates.exportTemplates);
   $('#import-library').addEventListener('click', () => $('#library-file').click());
-  $('#library-file').addEventListener('change', () => { const f = $('#library-file').files[0]; $('#library-file').value = ''; if (f) importTemplates(f); });
+  $('#library-file').addEventListener('change', () => { const f = $('#library-file').files[0]; $('#library-file').value = ''; if (f) templates.importTemplates(f); });
   $('#add-label').addEventListener('click', addLabel);
   const brush = $('#brush');
   const showBrush = () => { $('#brush-value').textContent = `${brush.value} px`; };
   brush.addEventListener('input', showBrush);
-  $('#transfer').addEventListener('click', labelFromTemplates);
+  $('#transfer').addEventListener('click', templates.labelFromTemplates);
   $('#show-unseeded').addEventListener('click', (e) => {
     const on = e.currentTarget.getAttribute('aria-pressed') !== 'true';
     e.currentTarget.setAttribute('aria-pressed', String(on));
@@ -596,12 +466,13 @@ function wireControls() {
   window.addEventListener('drop', (e) => { e.preventDefault(); document.body.classList.remove('dragging'); openFiles(e.dataTransfer.files); });
 }
 
-frames.connect({ state, show, say, warn, setProgress, fingerprint, usableTemplates, download });
+frames.connect({ state, show, say, warn, setProgress, fingerprint, usableTemplates: templates.usableTemplates, download });
+templates.connect({ state, say, warn, setProgress, download, awaitSpectrum });
 
 async function main() {
   wireControls();
   renderPalette();
-  renderTemplates();
+  templates.renderTemplates();
   say('Loading…');
   try {
     await init();

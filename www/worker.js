@@ -121,15 +121,15 @@ function importLibrary({ bytes }) {
     for (let i = 0; i < set.len(); i++) {
       const name = set.name(i);
       const names = set.file_names(i);
-      const { session, labels: result } = set.open(i);
+      const { mesh, labels: result } = set.open(i);
       try {
         const stage = `template ${i + 1} of ${set.len()} (${name})`;
-        withSpectrum(session, null, stage);
-        const spectrum = { values: Float64Array.from(session.spectrum_values()), vectors: Float64Array.from(session.spectrum_vectors()) };
+        withSpectrum(mesh, null, stage);
+        const spectrum = { values: Float64Array.from(mesh.spectrum_values()), vectors: Float64Array.from(mesh.spectrum_vectors()) };
         const source = { type: 'open', names, contents: set.file_contents(i) };
         postMessage({ type: 'library-template', template: { name, file: names[0], faces: result.length, labels, result: Array.from(result), source, spectrum } });
       } finally {
-        session.free();
+        mesh.free();
       }
     }
     postMessage({ type: 'library-imported', count: set.len() });

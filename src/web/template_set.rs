@@ -72,16 +72,16 @@ impl TemplateSetFile {
         self.set.templates.get(i).map_or_else(Vec::new, |t| t.files.iter().map(|f| js_sys::Uint8Array::from(f.1.as_slice())).collect())
     }
 
-    /// Template `i` opened: `{session, labels}`, its prepared mesh (no spectrum yet) and #F
+    /// Template `i` opened: `{mesh, labels}`, its prepared mesh (no spectrum yet) and #F
     /// welded-face labels.
     pub fn open(&self, i: usize) -> Result<JsValue, JsError> {
         if i >= self.set.templates.len() {
             return Err(JsError::new(&format!("the set has {} templates", self.set.templates.len())));
         }
         let (mesh, labels) = self.set.load(i).map_err(js_error)?;
-        let session = SegmentSession { segmenter: Segmenter::new(mesh, &EigsOptions::default()) };
+        let prepared = SegmentSession { segmenter: Segmenter::new(mesh, &EigsOptions::default()) };
         let out = js_sys::Object::new();
-        let _ = js_sys::Reflect::set(&out, &"session".into(), &session.into());
+        let _ = js_sys::Reflect::set(&out, &"mesh".into(), &prepared.into());
         let _ = js_sys::Reflect::set(&out, &"labels".into(), &js_sys::Uint32Array::from(labels.as_slice()).into());
         Ok(out.into())
     }
