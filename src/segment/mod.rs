@@ -29,7 +29,7 @@ pub use changes_near_seeds::changes_near_seeds;
 pub use cleanup::merge_seedless_regions;
 pub use crease_distance::{crease_distance, CreaseSteps};
 pub use error::SegmentError;
-pub use face_parts::face_parts;
+pub use face_parts::{face_parts, file_parts};
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 pub use graph_cut::shorten_borders;
 pub use label_regions::{label_regions, part_label_regions};

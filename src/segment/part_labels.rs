@@ -1,5 +1,6 @@
 use super::{part_label_regions, FaceGraph};
 use crate::mesh::PointIndex;
+use std::collections::HashMap;
 
 /// Keeps a label that names a part from spilling out of it: when every seed of a label lies in
 /// one part (`face_parts`: the file's, or a file's lenses) and that part holds no other label's seed (a lens seeded on its own
@@ -18,28 +19,36 @@ pub fn confine_part_labels(graph: &FaceGraph, part: &[u32], seeds: &[(usize, u32
     let home: Vec<Option<usize>> = (0..classes).map(|l| home_part(&count, l)).collect();
     let seeded: Vec<bool> = count.iter().map(|c| c.iter().any(|&n| n > 0)).collect();
     let (members, _) = part_label_regions(graph, part, labels);
+    let mut others = HashMap::new();
     for faces in members {
         let (p, l) = (part[faces[0]] as usize, labels[faces[0]] as usize);
         let Some(h) = home[l] else { continue };
         let borders_home = || faces.iter().any(|&f| graph.neighbours[f].iter().any(|&(g, _)| part[g as usize] as usize == h));
         if h != p && seeded[p] && count[p][l] == 0 && borders_home() {
-            if let Some(m) = nearest_other_label(graph, part, labels, &faces) {
+            let (p, l) = (p as u32, l as u32);
+            let (faces_of, tree) = others.entry((p, l)).or_insert_with(|| faces_of_other_labels(graph, part, labels, p, l));
+            if let Some(m) = nearest_label(graph, labels, faces_of, tree, &faces) {
                 faces.iter().for_each(|&f| labels[f] = m);
             }
         }
     }
 }
 
-/// The label most of `faces` (one region, one part, one label) find on their part's nearest
-/// face of another label, if their part has any.
-fn nearest_other_label(graph: &FaceGraph, part: &[u32], labels: &[u32], faces: &[usize]) -> Option<u32> {
-    let (p, l) = (part[faces[0]], labels[faces[0]]);
-    let others: Vec<usize> = (0..labels.len()).filter(|&f| part[f] == p && labels[f] != l).collect();
+/// The faces of part `p` not labelled `l` and a spatial index of their centroids: built once
+/// per part and label, however many spills of that label the part holds.
+fn faces_of_other_labels(graph: &FaceGraph, part: &[u32], labels: &[u32], p: u32, l: u32) -> (Vec<usize>, PointIndex) {
+    let faces: Vec<usize> = (0..labels.len()).filter(|&f| part[f] == p && labels[f] != l).collect();
+    let tree = PointIndex::new(&faces.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
+    (faces, tree)
+}
+
+/// The label most of `faces` find on their nearest face among `others` (indexed by `tree`), if
+/// there is any.
+fn nearest_label(graph: &FaceGraph, labels: &[u32], others: &[usize], tree: &PointIndex, faces: &[usize]) -> Option<u32> {
     if others.is_empty() {
         return None;
     }
-    let tree = PointIndex::new(&others.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
-    let mut votes = std::collections::HashMap::<u32, usize>::new();
+    let mut votes = HashMap::<u32, usize>::new();
     faces.iter().for_each(|&f| *votes.entry(labels[others[tree.nearest(graph.centroids[f])]]).or_default() += 1);
     votes.into_iter().max_by_key(|&(label, n)| (n, std::cmp::Reverse(label))).map(|(label, _)| label)
 }

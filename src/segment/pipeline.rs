@@ -1,9 +1,9 @@
-use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{mirror_pieces, part_of_faces, LoadedMesh};
+use crate::mesh::{mirror_pieces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -44,18 +44,21 @@ pub struct Segmenter {
     basis: OnceLock<SpectralBasis>,
     /// #F: each face's part as the part rules see it (`face_parts`).
     parts: Vec<u32>,
+    /// Per piece, its mirror image (`mirror_pieces`), found when a piece goes unreached.
+    mirrors: OnceLock<Vec<Option<usize>>>,
 }
 
 impl Segmenter {
     /// The face graph of `mesh`; its spectrum (k = `options.k`) waits until a method needs it.
     pub fn new(mesh: LoadedMesh, options: &EigsOptions) -> Self {
-        let parts = face_parts(&mesh);
         // The graph prices the file's own borders only: the lenses' found by shape as well cost
         // sport-b307 without parts its end pieces at 5 seeds (docs/segmentation.md).
-        let graph = face_graph(&mesh, &file_parts(&mesh), CREASE_CONVEX_FACTOR);
+        let file = file_parts(&mesh);
+        let graph = face_graph(&mesh, &file, CREASE_CONVEX_FACTOR);
+        let parts = face_parts(&mesh, file);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -202,7 +205,8 @@ impl Segmenter {
     /// graph cut (`fixed` faces keep their label), seedless islands merged.
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
-        label_unreached(&mut p, &self.graph, &self.areas, || (self.mesh.face_pieces(), mirror_pieces(&self.mesh, &self.areas)));
+        let mirrors = || self.mirrors.get_or_init(|| mirror_pieces(&self.mesh, &self.areas)).clone();
+        label_unreached(&mut p, &self.graph, &self.areas, || (self.mesh.face_pieces(), mirrors()));
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);
@@ -245,9 +249,4 @@ fn confident_cores(p: &DMatrix<f64>, classes: usize, fraction: f64) -> Vec<(usiz
         out.extend(faces.into_iter().map(|(f, _)| (f, label)));
     }
     out
-}
-
-/// #F: each welded face's part in the file (all 0 for a file of one part).
-fn file_parts(mesh: &LoadedMesh) -> Vec<u32> {
-    part_of_faces(&mesh.parts, mesh.welded.input_face.iter().map(|&f| f as usize))
 }

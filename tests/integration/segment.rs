@@ -115,7 +115,7 @@ fn bad_seeds_get_typed_errors() {
 fn crease_distances_are_shortest_paths() {
     let frame = generate_frame(&FrameParams { resolution: 40, ..Default::default() });
     let mesh = load_mesh("frame.glb", &write_glb(&frame.mesh, None), &NoFiles, Default::default()).unwrap();
-    let graph = face_graph(&mesh, &lunette::segment::face_parts(&mesh), 0.02);
+    let graph = face_graph(&mesh, &lunette::segment::file_parts(&mesh), 0.02);
     let detour = 0.05;
     let sources = [0, graph.neighbours.len() / 2];
     let d = crease_distance(&CreaseSteps::new(&graph, detour), &sources);
