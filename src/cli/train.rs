@@ -47,11 +47,11 @@ fn template_set(args: &TrainArgs, io: &mut dyn Io) -> Result<(), String> {
     }
     let classes = loaded.iter().flat_map(|l| l.3.iter().copied()).max().unwrap_or(0) as usize + 1;
     let mut set = TemplateSet::new(label_names(args.names, classes)?).map_err(|e| e.to_string())?;
-    for (path, mesh, files, labels) in &loaded {
-        // Exports often share a file name (scene.gltf): such templates take their folder's too.
-        let shared = loaded.iter().filter(|l| path_tail(l.0, 1) == path_tail(path, 1)).count() > 1;
-        let name = path_tail(path, if shared { 2 } else { 1 });
-        set.push(&name, files.clone(), mesh, labels).map_err(|e| e.to_string())?;
+    // Exports often share a file name (scene.gltf): such templates take their folder's too.
+    let shared = |path: &str| loaded.iter().filter(|l| path_tail(l.0, 1) == path_tail(path, 1)).count() > 1;
+    let names: Vec<String> = loaded.iter().map(|l| path_tail(l.0, if shared(l.0) { 2 } else { 1 })).collect();
+    for ((_, mesh, files, labels), name) in loaded.into_iter().zip(names) {
+        set.push(&name, files, &mesh, &labels).map_err(|e| e.to_string())?;
     }
     io.write(args.out, &set.to_zip().map_err(|e| e.to_string())?)
 }

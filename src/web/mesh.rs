@@ -117,8 +117,12 @@ pub fn open_mesh(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Resul
 
 /// Reads and welds the mesh among files dropped together (the page and its worker alike).
 pub(crate) fn load_dropped(names: Vec<String>, contents: Vec<js_sys::Uint8Array>) -> Result<LoadedMesh, JsError> {
-    let files = mesh_first(names, contents)?;
-    let ((name, bytes), rest) = files.split_first().expect("mesh_first gives the mesh");
+    load_files(&mesh_first(names, contents)?)
+}
+
+/// The mesh in `files` as `mesh_first` orders them: the first, the others what it refers to.
+pub(crate) fn load_files(files: &[(String, Vec<u8>)]) -> Result<LoadedMesh, JsError> {
+    let ((name, bytes), rest) = files.split_first().ok_or_else(|| JsError::new("no mesh file"))?;
     load_mesh(name, bytes, &FileMap(rest.to_vec()), Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))
 }
 

@@ -1,6 +1,6 @@
-use super::mesh::{mesh_first, sample_glb};
+use super::mesh::{load_files, mesh_first, sample_glb};
 use super::segment_session::{js_error, SegmentSession};
-use crate::mesh::{load_mesh, FileMap, NoFiles};
+use crate::mesh::{load_mesh, NoFiles};
 use crate::segment::Segmenter;
 use crate::spectral::EigsOptions;
 use crate::transfer::TemplateSet;
@@ -29,8 +29,7 @@ impl TemplateSetFile {
     /// Adds the frame opened from `names`/`contents` (as dropped) with its #F welded-face labels.
     pub fn add(&mut self, name: &str, names: Vec<String>, contents: Vec<js_sys::Uint8Array>, labels: &[u32]) -> Result<(), JsError> {
         let files = mesh_first(names, contents)?;
-        let (main, bytes) = &files[0];
-        let mesh = load_mesh(main, bytes, &FileMap(files[1..].to_vec()), Default::default()).map_err(|e| JsError::new(&format!("{name}: {e}")))?;
+        let mesh = load_files(&files)?;
         self.set.push(name, files, &mesh, labels).map_err(js_error)
     }
 
