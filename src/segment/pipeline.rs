@@ -1,5 +1,5 @@
-use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
-use super::{CreaseSteps, FaceGraph, Method, SegmentError};
+use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, with_mirrored_seeds, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{CreaseSteps, FaceGraph, Method, Reflection, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
@@ -46,6 +46,8 @@ pub struct Segmenter {
     parts: Vec<u32>,
     /// Per piece, its mirror image (`mirror_pieces`), found when a piece goes unreached.
     mirrors: OnceLock<Vec<Option<usize>>>,
+    /// The frame's plane of symmetry, found when seeds are mirrored onto unseeded pieces.
+    reflection: OnceLock<Reflection>,
 }
 
 impl Segmenter {
@@ -58,7 +60,7 @@ impl Segmenter {
         let parts = face_parts(&mesh, file);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), reflection: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -182,6 +184,7 @@ impl Segmenter {
     /// nearest them, borders made short by a graph cut, seedless islands merged; then the same
     /// again across a thin band around those borders from every face outside it.
     fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
+        let seeds = &self.with_mirrored_seeds(seeds);
         let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
         let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
         let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
@@ -189,6 +192,16 @@ impl Segmenter {
         confine_part_labels(&self.graph, &self.parts, seeds, &mut labels);
         keep_parts_to_their_label(&self.graph, &self.parts, seeds, &mut labels);
         Ok(labels)
+    }
+
+    /// `seeds` and their mirror images on the pieces no seed is on (`with_mirrored_seeds`); a
+    /// frame in one piece has none.
+    fn with_mirrored_seeds(&self, seeds: &[(usize, u32)]) -> Vec<(usize, u32)> {
+        if self.mesh.topology.components < 2 {
+            return seeds.to_vec();
+        }
+        let reflection = self.reflection.get_or_init(|| Reflection::new(&self.mesh.welded.mesh, &self.areas));
+        with_mirrored_seeds(reflection, &self.graph.centroids, &self.mesh.face_pieces(), seeds)
     }
 
     /// The default method from `cores` on: walk and cut, then again across the border band.

@@ -301,6 +301,29 @@ fn a_temple_seeded_on_one_side_only_labels_its_mirror_image() {
 }
 
 #[test]
+fn a_click_on_one_side_labels_the_unclicked_mirror_piece_and_a_click_there_wins() {
+    // One click per part on sport-b307: the temple on the side no click was on, welded to the
+    // front at its hinge, is reached from the front and took its label (0.836 of the surface).
+    let (s, truth) = real_frame(shared!("real-frames/sport-b307/scene.gltf"), shared!("real-frames/sport-b307/scene.bin"), shared!("real-frames/sport-b307/truth.seg"));
+    let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 1, 0);
+    let labels = s.segment(&seeds, 5, Method::Default).unwrap();
+    let accuracy = area_accuracy(&labels, &truth, &s.areas);
+    assert!(accuracy >= 0.95, "one click per part: {accuracy:.4}");
+    // A click of another label on a piece its mirror image's click reached: the user's wins.
+    let piece = s.mesh.face_pieces();
+    let seeded: std::collections::BTreeSet<usize> = seeds.iter().map(|&(f, _)| piece[f]).collect();
+    let total: f64 = s.areas.iter().sum();
+    let area_of = |k: usize| (0..piece.len()).filter(|&f| piece[f] == k).map(|f| s.areas[f]).sum::<f64>();
+    let k = (0..s.mesh.topology.components).find(|&k| !seeded.contains(&k) && area_of(k) > 0.1 * total && (0..piece.len()).any(|f| piece[f] == k && truth[f] == 0)).expect("an unclicked temple");
+    let face = (0..piece.len()).find(|&f| piece[f] == k).unwrap();
+    let mut clicked = seeds.clone();
+    clicked.push((face, 3));
+    let labels = s.segment(&clicked, 5, Method::Default).unwrap();
+    let kept = (0..piece.len()).filter(|&f| piece[f] == k && labels[f] == 3).map(|f| s.areas[f]).sum::<f64>() / area_of(k);
+    assert!(kept > 0.9, "{kept:.3} of the clicked piece kept the click's label");
+}
+
+#[test]
 fn a_piece_no_seed_reaches_takes_the_nearest_labelled_piece() {
     let (s, truth) = plastic_sunglasses();
     // Seeds on everything but the hardware (label 4): its pieces must not take a label by
