@@ -188,6 +188,10 @@ pub enum Command {
         /// STL export of the same frame holds it.
         #[arg(long = "one-part")]
         one_part: bool,
+        /// Cut every model apart where its truth changes (PSB fronts and temples become pieces
+        /// of their own), as a file of separate pieces holds a frame.
+        #[arg(long = "split-at-truth")]
+        split_at_truth: bool,
     },
     /// Midpoint-subdivide a mesh (each triangle into four), TIMES times; writes OFF.
     Subdivide {

@@ -1,5 +1,5 @@
 use super::{load_mesh_file, read_labels, Io};
-use crate::evaluate::{area_accuracy, class_iou, pose_mesh, simulate_correction, splay_temples, without_structure};
+use crate::evaluate::{area_accuracy, class_iou, pose_mesh, simulate_correction, splay_temples, split_at_labels, without_structure};
 use crate::segment::{Method, Segmenter};
 use crate::transfer::{transfer_labels, Template, TransferRule};
 use crate::spectral::EigsOptions;
@@ -30,6 +30,8 @@ pub struct Alterations {
     pub posed: bool,
     /// Every model's file structure dropped (`without_structure`).
     pub one_part: bool,
+    /// Every model cut into pieces where its truth changes (`split_at_labels`).
+    pub split_at_truth: bool,
 }
 
 /// A model of the folder: its prepared mesh, its truth (#F welded faces) and the area each face
@@ -145,8 +147,11 @@ fn load_models(dir: &str, truth: &str, altered: &Alterations, io: &mut dyn Io) -
         if altered.opaque_lenses {
             mesh.parts.iter_mut().for_each(|p| p.see_through = false);
         }
-        let segmenter = Segmenter::new(mesh, &EigsOptions::default());
+        let mut segmenter = Segmenter::new(mesh, &EigsOptions::default());
         let truth = read_labels(&segmenter, &truth_path, io)?;
+        if altered.split_at_truth {
+            segmenter = Segmenter::new(split_at_labels(&segmenter.mesh, &truth), &EigsOptions::default());
+        }
         let weights = segmenter.areas.clone();
         models.push(Model { id, segmenter, truth, weights });
     }

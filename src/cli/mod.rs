@@ -42,8 +42,8 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
         Command::Eval { dir, methods, budgets, models, one_part } => eval_command(&dir, &methods, &budgets, models.as_deref(), one_part, io),
-        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses, posed, one_part } => {
-            let altered = eval_transfer::Alterations { splay, opaque_lenses, posed, one_part };
+        Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses, posed, one_part, split_at_truth } => {
+            let altered = eval_transfer::Alterations { splay, opaque_lenses, posed, one_part, split_at_truth };
             eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
         }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),

@@ -1,3 +1,4 @@
+use super::principal_spreads::principal_spreads;
 use super::{front_view, LoadedMesh};
 use nalgebra::Vector3;
 
@@ -46,13 +47,30 @@ pub fn hinge_sides(mesh: &LoadedMesh, areas: &[f64], temple: &[bool]) -> Vec<Hin
     let temples = || (0..temple.len()).filter(|&k| temple[k]);
     let hinge = temples().map(|k| span[k].1).fold(f64::MAX, f64::min);
     let length = temples().map(|k| span[k].1 - span[k].0).fold(0.0, f64::max);
+    // Temples opened flat or raised (PSB 46, 47) run beside the front: nothing lies behind them.
+    let reach_back = length >= OPEN_REACH * temple_length(mesh, areas, temple);
     (0..temple.len())
         .map(|k| match moment[k] / area[k].max(f64::MIN_POSITIVE) {
             _ if temple[k] => HingeSide::Temple,
             _ if area[k] <= 0.0 => HingeSide::Between,
             d if d >= hinge - AHEAD_MARGIN * length => HingeSide::Ahead,
-            d if d < hinge - BEHIND_DEPTH * length => HingeSide::Behind,
+            d if reach_back && d < hinge - BEHIND_DEPTH * length => HingeSide::Behind,
             _ => HingeSide::Between,
         })
         .collect()
+}
+
+/// Temples reaching back along the depth at least this share of their own length are open
+/// behind the front (turned 60° out they reach back half their length).
+const OPEN_REACH: f64 = 0.4;
+
+/// The longest temple's length: √12 × its first principal spread (a uniform strip's).
+fn temple_length(mesh: &LoadedMesh, areas: &[f64], temple: &[bool]) -> f64 {
+    let centroids = mesh.welded.mesh.centroids();
+    mesh.piece_faces()
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| temple[k])
+        .map(|(_, faces)| 12f64.sqrt() * principal_spreads(faces, areas, &centroids).spread[0])
+        .fold(0.0, f64::max)
 }

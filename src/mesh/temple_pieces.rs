@@ -18,22 +18,52 @@ const LEAST_LENGTH: f64 = 0.6;
 const MOST_SHARE: f64 = 0.5;
 
 /// #P connected pieces of `mesh` (its `face_pieces`; `areas`: #F welded faces): whether each is
-/// shaped and placed as a temple — long and thin, running from the front backwards or up to 60°
-/// from that, at most half the surface. Temples folded across the front are not.
+/// shaped and placed as a temple — long and thin, at most half the surface, running from the
+/// front backwards or up to 60° from that, or lying wholly beside the front (`opened_out`).
+/// Temples folded across the front are not.
 pub fn temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let view = front_view(m);
     let centroids = m.centroids();
     let (width, depth) = (front_width(mesh, &view, areas, &centroids), view.row(2).transpose());
     let total: f64 = areas.iter().sum::<f64>().max(f64::MIN_POSITIVE);
-    mesh.piece_faces()
+    let pieces: Vec<(Spreads, f64)> = mesh.piece_faces().iter().map(|fs| (principal_spreads(fs, areas, &centroids), fs.iter().map(|&f| areas[f]).sum::<f64>() / total)).collect();
+    let span = bulky_span(&pieces, &view.row(0).transpose());
+    pieces
         .iter()
-        .map(|fs| {
-            let s = principal_spreads(fs, areas, &centroids);
-            let share = fs.iter().map(|&f| areas[f]).sum::<f64>() / total;
-            width > 0.0 && shaped_as_open_temple(&s, share, &depth) && 4.0 * s.spread[0] >= LEAST_LENGTH * width
+        .map(|(s, share)| {
+            let open = width > 0.0 && shaped_as_open_temple(s, *share, &depth) && 4.0 * s.spread[0] >= LEAST_LENGTH * width;
+            open || span.is_some_and(|span| opened_out(s, *share, &view.row(0).transpose(), span))
         })
         .collect()
+}
+
+/// Whether a thin piece of these spreads and `share` of the surface lies wholly beside the
+/// bulky pieces' `span` along the view's `across` and is long beside it: a temple opened flat or
+/// raised, whose direction the depth test cannot see (PSB 46, 47).
+fn opened_out(s: &Spreads, share: f64, across: &Vector3<f64>, (lo, hi): (f64, f64)) -> bool {
+    let (x, reach, overlap) = (s.mean.dot(across), half_extent(s, across), TOUCHING * (hi - lo));
+    let beside = (x > hi && x - reach >= hi - overlap) || (x < lo && x + reach <= lo + overlap);
+    share <= MOST_SHARE && s.aspect() <= MOST_ASPECT && beside && 4.0 * s.spread[0] >= LEAST_LENGTH * (hi - lo)
+}
+
+/// A piece beside the front may reach this share of the front's width back over it (at its
+/// hinge end).
+const TOUCHING: f64 = 0.1;
+
+/// The extent along `across` of the pieces that are not thin (fronts, lenses, rims): from their
+/// centres ± `half_extent`. `None` when every piece is thin.
+fn bulky_span(pieces: &[(Spreads, f64)], across: &Vector3<f64>) -> Option<(f64, f64)> {
+    let spans = pieces.iter().filter(|(s, _)| s.aspect() > MOST_ASPECT).map(|(s, _)| {
+        let (x, half) = (s.mean.dot(across), half_extent(s, across));
+        (x - half, x + half)
+    });
+    spans.reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)))
+}
+
+/// √3 × a piece's spread along `across`: half its extent that way were it a uniform strip.
+fn half_extent(s: &Spreads, across: &Vector3<f64>) -> f64 {
+    3f64.sqrt() * (0..3).map(|i| (s.spread[i] * s.axes[i].dot(across)).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Whether a piece of these principal spreads, holding `share` of the surface, is thin and runs

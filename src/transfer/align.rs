@@ -22,7 +22,7 @@ impl Similarity {
     }
 }
 
-/// Area-weighted face samples of a mesh: centroids and unit normals (at most `MAX_SAMPLES`).
+/// Area-weighted face samples of a mesh: centroids and unit normals (at most `most`).
 struct Samples {
     points: Vec<Vector3<f64>>,
     normals: Vec<Vector3<f64>>,
@@ -36,7 +36,7 @@ const FINALISTS: usize = 6;
 
 /// Samples spread by area, not by face count: real frames put half their faces into tiny
 /// screws and hinges, which would otherwise decide the axes and the fit.
-fn samples(mesh: &TriMesh) -> Samples {
+fn samples(mesh: &TriMesh, most: usize) -> Samples {
     let mut cumulative = Vec::with_capacity(mesh.face_count());
     let mut total = 0.0;
     for f in 0..mesh.face_count() {
@@ -44,7 +44,7 @@ fn samples(mesh: &TriMesh) -> Samples {
         total += norm(cross(sub(b, a), sub(c, a)));
         cumulative.push(total);
     }
-    let count = MAX_SAMPLES.min(mesh.face_count());
+    let count = most.min(mesh.face_count());
     let mut out = Samples { points: Vec::new(), normals: Vec::new() };
     for i in 0..count {
         let f = cumulative.partition_point(|&c| c < (i as f64 + 0.5) / count as f64 * total).min(mesh.face_count() - 1);
@@ -75,7 +75,12 @@ fn frame(points: &[Vector3<f64>]) -> (Vector3<f64>, f64, Matrix3<f64>) {
 /// The similarity that brings `target` onto `template`, and its RMS point-to-plane residual
 /// relative to the template's size.
 pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
-    let (src, dst) = (samples(target), samples(template));
+    align_sampled(template, target, MAX_SAMPLES)
+}
+
+/// `align` from at most `most` samples of each mesh.
+pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Similarity, f64) {
+    let (src, dst) = (samples(target, most), samples(template, most));
     let (c_src, r_src, axes_src) = frame(&src.points);
     let (c_dst, r_dst, axes_dst) = frame(&dst.points);
     let scale = r_dst / r_src;
@@ -106,6 +111,20 @@ pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .expect("48 candidates were tried");
     (sim, residual / r_dst)
+}
+
+/// How far apart `target` moved by `sim` and `template` lie: the RMS of the distances from
+/// each one's samples (at most `most`) to the nearest of the other's, relative to the
+/// template's size.
+pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most: usize) -> f64 {
+    let (src, dst) = (samples(target, most), samples(template, most));
+    let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
+    let there: f64 = src.points.iter().map(|p| {
+        let x = sim.rotation * p * sim.scale + sim.translation;
+        (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
+    }).sum::<f64>() / src.points.len().max(1) as f64;
+    let back = back_distance(sim, &src, &dst);
+    (there + back * back).sqrt() / frame(&dst.points).1
 }
 
 /// RMS distance from the template's samples `dst` to the nearest of the target's `src` moved

@@ -2,6 +2,7 @@
 //! or after a rigid alignment; the carried seeds and each face's confidence.
 
 mod align;
+mod align_fronts;
 mod arm_parts;
 mod arm_pieces;
 mod carried_seeds;
@@ -19,7 +20,8 @@ mod whole_lenses;
 mod whole_pieces;
 mod write_template_set;
 
-pub use align::{align, Similarity};
+pub use align::{align, align_sampled, fit_distance, Similarity};
+pub use align_fronts::align_fronts;
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
 pub use arm_pieces::{arm_pieces, temple_piece_labels};
 pub use carried_seeds::carried_seeds;

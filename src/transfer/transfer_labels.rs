@@ -1,4 +1,4 @@
-use super::{align, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -64,7 +64,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {
-                let alignment = align(&t.segmenter.mesh.welded.mesh, &target.mesh.welded.mesh);
+                let alignment = align_fronts(t.segmenter, target);
                 if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }

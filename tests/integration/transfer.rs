@@ -662,3 +662,27 @@ fn a_bridge_drawn_on_a_one_piece_front_is_carried() {
     eprintln!("bridge: {drawn:.4} of the template, {carried:.4} of the target");
     assert!(carried >= 0.3 * drawn, "bridge {carried} of the target, {drawn} of the template");
 }
+
+/// `psb_semantic` cut into a front and two temples, pieces of their own (`split_at_labels`).
+fn psb_in_pieces(id: u32, lab: &[u8]) -> (Segmenter, Vec<u32>) {
+    let (s, truth) = psb_semantic(id, lab);
+    (Segmenter::new(lunette::evaluate::split_at_labels(&s.mesh, &truth), &Default::default()), truth)
+}
+
+#[test]
+fn frames_in_pieces_whose_temples_open_flat_transfer_by_their_fronts() {
+    // PSB 47's temples open flat, in the front's plane. Cut into pieces, the rigid fit of whole
+    // frames matched temples with fronts (41 → 47 0.606, 47 → 44 0.638), and 47's temples, which
+    // do not run backwards, were no temples.
+    let (flat, flat_truth) = psb_in_pieces(47, shared!("psb-glasses/semantic/47.lab"));
+    let temples = lunette::mesh::temple_pieces(&flat.mesh, &flat.areas);
+    assert_eq!(temples.iter().filter(|&&t| t).count(), 2, "47's two temples opened flat: {temples:?}");
+    let sides = lunette::mesh::hinge_sides(&flat.mesh, &flat.areas, &temples);
+    assert!(!sides.contains(&lunette::mesh::HingeSide::Behind), "nothing lies behind temples opened flat: {sides:?}");
+    let (open, open_truth) = psb_in_pieces(41, shared!("psb-glasses/semantic/41.lab"));
+    for (source, labels, target, truth, pair) in [(&open, &open_truth, &flat, &flat_truth, "41 → 47"), (&flat, &flat_truth, &open, &open_truth, "47 → 41")] {
+        let got = transfer_labels(&[Template { segmenter: source, labels }], 2, target, TransferRule::Auto).unwrap();
+        let accuracy = area_accuracy(&got.labels, truth, &target.areas);
+        assert!(accuracy >= 0.99, "{pair}, in pieces ({:?}): {accuracy:.4}", got.rule);
+    }
+}

@@ -1,0 +1,25 @@
+use crate::mesh::{topology, LoadedMesh, TriMesh};
+use std::collections::HashMap;
+
+/// `mesh` cut apart where `labels` (#F welded faces) change: each vertex shared by faces of
+/// several labels is copied once per label, so that every label's region is pieces of its own —
+/// a one-piece frame as a file in many pieces holds it (a front, two temples). Face order,
+/// positions and the file's parts are kept; the topology is found again.
+pub fn split_at_labels(mesh: &LoadedMesh, labels: &[u32]) -> LoadedMesh {
+    let old = &mesh.welded.mesh;
+    let mut copy = HashMap::<(u32, u32), u32>::new();
+    let mut split = TriMesh { positions: Vec::with_capacity(old.positions.len()), faces: Vec::with_capacity(old.faces.len()) };
+    for (face, &label) in old.faces.iter().zip(labels) {
+        let corners = face.map(|v| {
+            *copy.entry((v, label)).or_insert_with(|| {
+                split.positions.push(old.positions[v as usize]);
+                split.positions.len() as u32 - 1
+            })
+        });
+        split.faces.push(corners);
+    }
+    let mut out = mesh.clone();
+    out.topology = topology(&split);
+    out.welded.mesh = split;
+    out
+}
