@@ -22,7 +22,7 @@ impl Similarity {
     }
 }
 
-/// Area-weighted face samples of a mesh: centroids and unit normals (at most `most`).
+/// Area-weighted face samples of a mesh: centroids and unit normals.
 struct Samples {
     points: Vec<Vector3<f64>>,
     normals: Vec<Vector3<f64>>,
