@@ -10,17 +10,18 @@ const FRONTS_FIT: f64 = 0.25;
 /// fit's: the second fit costs the transfer a quarter as much.
 const FRONT_SAMPLES: usize = 1000;
 
-/// The similarity that brings `target`'s welded mesh onto `template`'s, and its residual
+/// The similarity that brings `target` (a welded mesh) onto `template`'s, and its residual
 /// (`align`): of the fit of the whole frames and the fit of their fronts alone
 /// (`without_temples`), the fronts' when it lays them near (`FRONTS_FIT`) and nearer than the
 /// whole fit does. Temples turn on their hinges and files hold them at any angle (PSB 46 and 47
 /// open flat), and the whole fit then lays one frame's temples on the other's front; where the
 /// poses agree, the temples tell front from back, which a front alone barely does.
-pub fn align_fronts(template: &Segmenter, target: &Segmenter) -> (Similarity, f64) {
-    let whole = align(&template.mesh.welded.mesh, &target.mesh.welded.mesh);
-    let (Some(front_s), Some(front_t)) = (without_temples(template), without_temples(target)) else { return whole };
-    let fronts = align_sampled(&front_s, &front_t, FRONT_SAMPLES);
-    let distance = |sim: &Similarity| fit_distance(sim, &front_s, &front_t, FRONT_SAMPLES);
+/// `target_front`: `without_temples` of the target, found once for every template.
+pub fn align_fronts(template: &Segmenter, target: &TriMesh, target_front: Option<&TriMesh>) -> (Similarity, f64) {
+    let whole = align(&template.mesh.welded.mesh, target);
+    let (Some(front_s), Some(front_t)) = (without_temples(template), target_front) else { return whole };
+    let fronts = align_sampled(&front_s, front_t, FRONT_SAMPLES);
+    let distance = |sim: &Similarity| fit_distance(sim, &front_s, front_t, FRONT_SAMPLES);
     let near = distance(&fronts.0);
     if near <= FRONTS_FIT && near < distance(&whole.0) { fronts } else { whole }
 }
@@ -28,7 +29,7 @@ pub fn align_fronts(template: &Segmenter, target: &Segmenter) -> (Similarity, f6
 /// The faces of `s`'s welded mesh (#V×3 positions kept) but those of its pieces shaped as
 /// temples, open or folded (`temple_pieces`, `folded_temple_pieces`); `None` when no piece is a
 /// temple or nothing else is left.
-fn without_temples(s: &Segmenter) -> Option<TriMesh> {
+pub fn without_temples(s: &Segmenter) -> Option<TriMesh> {
     let mesh = &s.mesh.welded.mesh;
     let (open, folded) = (temple_pieces(&s.mesh, &s.areas), folded_temple_pieces(&s.mesh, &s.areas));
     let piece = s.mesh.face_pieces();

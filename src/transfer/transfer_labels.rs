@@ -1,4 +1,4 @@
-use super::{align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -60,11 +60,12 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     let mut carried = Vec::new();
     let target_lenses = if rule == TransferRule::Fmap { Vec::new() } else { lens_faces(&target.mesh) };
+    let target_front = if rule == TransferRule::Fmap { None } else { without_temples(target) };
     for t in templates {
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {
-                let alignment = align_fronts(t.segmenter, target);
+                let alignment = align_fronts(t.segmenter, &target.mesh.welded.mesh, target_front.as_ref());
                 if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
