@@ -46,13 +46,19 @@ pub enum Command {
         #[arg(long)]
         timings: bool,
     },
-    /// Generate a glasses frame (two rims, a bridge, two tenons) with its true labels.
+    /// Generate a glasses frame (two rims, a bridge, two tenons) with its true labels; with
+    /// --pieces, a metal frame in separate pieces, as try-on assets come.
     Generate {
         /// Grid cells across the frame; faces grow as about 0.7·N².
         #[arg(long, default_value_t = 120)]
         resolution: usize,
         #[arg(long)]
         temples: bool,
+        /// A frame in pieces of this design (aviator, round, rimless, browline), written as
+        /// GLB with one named node per piece; its labels are the classes of real-frames/
+        /// (0 temple, 1 front, 2 lens, 3 nose pad, 4 hardware). --resolution is ignored.
+        #[arg(long)]
+        pieces: Option<String>,
         #[arg(long)]
         out: String,
         #[arg(long)]
@@ -146,7 +152,7 @@ pub enum Command {
         one_part: bool,
     },
     /// Score transfer between the models of a folder against their truth (PSB layout:
-    /// DIR/off/ID.off, DIR/TRUTH/ID.lab; or DIR/ID/scene.gltf with DIR/ID/truth.seg): each model
+    /// DIR/off/ID.off, DIR/TRUTH/ID.lab; or DIR/ID/scene.gltf (or .glb) with DIR/ID/truth.seg): each model
     /// onto every other, and from all others.
     EvalTransfer {
         dir: String,

@@ -14,7 +14,7 @@ pub struct EvalArgs<'a> {
 }
 
 /// Scores every method on every human segmentation under `dir` (PSB layout: off/ID.off,
-/// seg/ID/ID_K.seg; or one folder per frame, ID/scene.gltf with ID/truth.seg) with a simulated user's seeds; prints the mean area accuracy per method and
+/// seg/ID/ID_K.seg; or one folder per frame, ID/scene.gltf (or .glb) with ID/truth.seg) with a simulated user's seeds; prints the mean area accuracy per method and
 /// budget as a Markdown table, and one JSON line per segmentation on stderr.
 pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
     let psb = io.list_dir(args.dir)?.iter().any(|e| e == "off");
@@ -32,7 +32,7 @@ pub fn run(args: &EvalArgs, io: &mut dyn Io) -> Result<(), String> {
         let (mesh_path, seg_dir) = if psb {
             (format!("{}/off/{id}.off", args.dir), format!("{}/seg/{id}", args.dir))
         } else {
-            (format!("{}/{id}/scene.gltf", args.dir), format!("{}/{id}", args.dir))
+            (super::frame_file(args.dir, id, io)?, format!("{}/{id}", args.dir))
         };
         let mesh = load_mesh_file(&mesh_path, io)?;
         let mesh = if args.one_part { without_structure(mesh) } else { mesh };

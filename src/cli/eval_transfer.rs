@@ -121,7 +121,7 @@ fn score_as(m: &mut Model, classes: &[Option<u32>]) -> Result<(), String> {
 fn load_models(dir: &str, truth: &str, altered: &Alterations, io: &mut dyn Io) -> Result<Vec<Model>, String> {
     let entries = io.list_dir(dir)?;
     // Two layouts: PSB's (off/ID.off, TRUTH/ID.lab) and one folder per frame (ID/scene.gltf
-    // with its buffers and ID/truth.seg, as real-frames/ holds them).
+    // with its buffers, or ID/scene.glb, and ID/truth.seg, as real-frames/ holds them).
     let psb = entries.iter().any(|e| e == "off");
     let truth_dir = format!("{dir}/{truth}");
     let mut ids: Vec<String> = if psb {
@@ -138,7 +138,7 @@ fn load_models(dir: &str, truth: &str, altered: &Alterations, io: &mut dyn Io) -
         let (mesh_path, truth_path) = if psb {
             (format!("{dir}/off/{id}.off"), format!("{truth_dir}/{id}.lab"))
         } else {
-            (format!("{dir}/{id}/scene.gltf"), format!("{dir}/{id}/truth.seg"))
+            (super::frame_file(dir, &id, io)?, format!("{dir}/{id}/truth.seg"))
         };
         let mut mesh = load_mesh_file(&mesh_path, io)?;
         if altered.one_part {

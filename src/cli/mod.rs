@@ -47,7 +47,11 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
             eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
         }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
-        Command::Generate { resolution, temples, out, labels_out } => {
+        Command::Generate { resolution, temples, pieces: Some(style), out, labels_out } => {
+            let _ = (resolution, temples);
+            generate::run_pieces(&style, &out, labels_out.as_deref(), io)
+        }
+        Command::Generate { resolution, temples, pieces: None, out, labels_out } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
         Command::Transfer { sets, targets, out, out_dir, confidence_out, confidence_out_dir, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {
@@ -71,6 +75,14 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
             1
         }
     }
+}
+
+/// The mesh file of the frame folder `dir/id` (its `scene.gltf`, else its `scene.glb`).
+pub(crate) fn frame_file(dir: &str, id: &str, io: &mut dyn Io) -> Result<String, String> {
+    let folder = format!("{dir}/{id}");
+    let entries = io.list_dir(&folder)?;
+    let name = ["scene.gltf", "scene.glb"].into_iter().find(|n| entries.iter().any(|e| e == n));
+    name.map(|n| format!("{folder}/{n}")).ok_or_else(|| format!("{folder}: no scene.gltf or scene.glb"))
 }
 
 /// Reads and loads the mesh at `path`, finding a `.gltf`'s buffers beside it.

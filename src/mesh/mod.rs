@@ -27,6 +27,7 @@ mod topology;
 pub(crate) mod trimesh;
 mod weld;
 mod write_glb;
+mod write_glb_parts;
 mod write_off;
 mod write_zip;
 
@@ -47,5 +48,6 @@ pub use topology::{topology, Topology, NO_FACE};
 pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};
 pub use write_glb::{write_glb, ExportLabel};
+pub use write_glb_parts::write_glb_parts;
 pub use write_off::write_off;
 pub use write_zip::{write_zip, ZipError};

@@ -67,11 +67,11 @@ pub fn write_glb(mesh: &TriMesh, labelling: Option<(&[u32], &[ExportLabel])>) ->
     glb_container(&doc.to_string(), bin)
 }
 
-fn f32_bytes(values: impl Iterator<Item = f64>) -> Vec<u8> {
+pub(super) fn f32_bytes(values: impl Iterator<Item = f64>) -> Vec<u8> {
     values.flat_map(|v| (v as f32).to_le_bytes()).collect()
 }
 
-fn bounds(points: &[[f64; 3]]) -> ([f32; 3], [f32; 3]) {
+pub(super) fn bounds(points: &[[f64; 3]]) -> ([f32; 3], [f32; 3]) {
     let mut lo = [f32::MAX; 3];
     let mut hi = [f32::MIN; 3];
     for p in points {
@@ -83,7 +83,7 @@ fn bounds(points: &[[f64; 3]]) -> ([f32; 3], [f32; 3]) {
     (lo, hi)
 }
 
-fn glb_container(json: &str, mut bin: Vec<u8>) -> Vec<u8> {
+pub(super) fn glb_container(json: &str, mut bin: Vec<u8>) -> Vec<u8> {
     let mut json = json.as_bytes().to_vec();
     while json.len() % 4 != 0 {
         json.push(b' ');

@@ -54,3 +54,29 @@ fn labelled_glb_reads_back_with_one_primitive_per_label() {
     let back = crate::common::load("labelled.glb", &glb);
     assert_eq!(back.welded.mesh.face_count(), frame.mesh.face_count());
 }
+
+#[test]
+fn frames_in_pieces_read_back_piece_by_piece_in_their_face_order() {
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle, PIECE_CLASSES};
+    for style in PiecesStyle::ALL {
+        let frame = generate_frame_in_pieces(style);
+        let back = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+        assert_eq!(back.parts, frame.parts, "{}", style.name());
+        assert_eq!(back.input.face_count(), frame.mesh.face_count(), "{}", style.name());
+        let moved = (0..frame.mesh.face_count())
+            .flat_map(|f| back.input.corners(f).into_iter().zip(frame.mesh.corners(f)))
+            .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max))
+            .fold(0.0, f64::max);
+        assert!(moved < 1e-6, "{}: a corner moved by {moved}", style.name());
+        let t = topology(&back.welded.mesh);
+        assert_eq!((t.components, t.boundary_edges, t.nonmanifold_edges), (frame.parts.len(), 0, 0), "{}", style.name());
+        let width = lunette::mesh::BoundingBox::of(&frame.mesh.positions).map(|b| b.max[0] - b.min[0]).unwrap_or(0.0);
+        assert!((0.11..0.15).contains(&width), "{} is {width} m wide", style.name());
+        let lenses = frame.parts.iter().filter(|p| p.see_through).count();
+        assert_eq!(lenses, if style == PiecesStyle::Browline { 0 } else { 2 }, "{}", style.name());
+        for class in 0..PIECE_CLASSES.len() as u32 {
+            let pads = class == 3 && style == PiecesStyle::Browline;
+            assert_eq!(frame.classes.contains(&class), !pads, "{} {}", style.name(), PIECE_CLASSES[class as usize]);
+        }
+    }
+}
