@@ -44,5 +44,5 @@ pub use part_owners::keep_parts_to_their_label;
 pub use pipeline::Segmenter;
 pub use random_walk::random_walk;
 pub use seeds::{Seed, Seeds, MAX_LABELS};
-pub use unreached::label_unreached;
+pub use unreached::{label_unreached, PieceStructure};
 pub use user_seeds_first::{user_seeds_first, USER_SEED_RADIUS};

@@ -1,9 +1,9 @@
-use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, with_mirrored_seeds, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
+use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, PieceStructure, with_mirrored_seeds, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
 use super::{CreaseSteps, FaceGraph, Method, Reflection, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{mirror_pieces, LoadedMesh};
+use crate::mesh::{lens_faces, mirror_pieces, LoadedMesh};
 use crate::correspond::SpectralBasis;
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -219,7 +219,7 @@ impl Segmenter {
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
         let mirrors = || self.mirrors.get_or_init(|| mirror_pieces(&self.mesh, &self.areas)).clone();
-        label_unreached(&mut p, &self.graph, &self.areas, || (self.mesh.face_pieces(), mirrors()));
+        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: lens_faces(&self.mesh) });
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);

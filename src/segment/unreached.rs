@@ -11,24 +11,29 @@ use std::collections::{HashMap, VecDeque};
 /// (`areas`, #F) — so that no piece takes a label by accident and none is split between two (a
 /// temple half front where it nears the hinge); a piece whose mirror image across the frame's
 /// plane of symmetry was reached takes instead the label most of its partner's area holds (a
-/// temple seeded on one side only). `structure()` gives #F pieces and, per piece, its mirror
-/// partner (`mirror_pieces`). Returns how many faces were labelled that way.
-pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], structure: impl FnOnce() -> (Vec<usize>, Vec<Option<usize>>)) -> usize {
+/// temple seeded on one side only). A label held on lenses only is a lens's: a piece that is no
+/// lens does not take it from a lens beside it (a rim around its lens), and a lens takes it
+/// where one is seeded. `structure()` gives, per face, its piece and whether it is in a lens
+/// (`lens_faces`), and per piece its mirror partner (`mirror_pieces`). Returns how many faces
+/// were labelled that way.
+pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], structure: impl FnOnce() -> PieceStructure) -> usize {
     let mut label: Vec<Option<usize>> = (0..p.nrows()).map(|f| (p.row(f).sum() > UNREACHED).then(|| most_probable(p, f))).collect();
     let unreached = label.iter().filter(|l| l.is_none()).count();
     if unreached == 0 || unreached == label.len() {
         return 0;
     }
     spread_over_graph(graph, &mut label);
-    let labelled: Vec<usize> = (0..label.len()).filter(|&f| label[f].is_some()).collect();
-    if labelled.len() < label.len() {
-        let tree = PointIndex::new(&labelled.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>());
-        // Each face's nearest labelled face votes with its area: the piece is one part.
-        let (pieces, mirrors) = structure();
+    if label.iter().any(Option::is_none) {
+        let PieceStructure { pieces, mirrors, lenses } = structure();
+        let lens_label = lens_labels(&label, &lenses, areas, p.ncols());
+        let [others, lensy] = [false, true].map(|lens| Nearest::new(graph, &label, |l| lens_label[l] == lens));
+        let all = Nearest::new(graph, &label, |_| true);
         let group = unreached_groups(graph, &label, &pieces);
+        // Each face's nearest labelled face votes with its area: the piece is one part.
         let mut votes = HashMap::<usize, Vec<f64>>::new();
         for f in (0..label.len()).filter(|&f| label[f].is_none()) {
-            let nearest = label[labelled[tree.nearest(graph.centroids[f])]].unwrap_or(0);
+            let own = if lenses[f] { &lensy } else { &others };
+            let nearest = own.label(graph.centroids[f]).or_else(|| all.label(graph.centroids[f])).unwrap_or(0);
             votes.entry(group[f]).or_insert_with(|| vec![0.0; p.ncols()])[nearest] += areas[f];
         }
         let held = labels_held(&label, &pieces, areas, p.ncols());
@@ -51,6 +56,53 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], s
     }
     unreached
 }
+
+/// What [`label_unreached`] needs of a frame's structure, each asked for only when a piece
+/// was not reached.
+pub struct PieceStructure {
+    /// #F: each face's connected piece.
+    pub pieces: Vec<usize>,
+    /// #P: each piece's mirror image across the frame's plane of symmetry.
+    pub mirrors: Vec<Option<usize>>,
+    /// #F: whether each face is in a lens.
+    pub lenses: Vec<bool>,
+}
+
+/// The labelled faces whose label passes a test, for the nearest of them by centroid.
+struct Nearest {
+    labels: Vec<usize>,
+    tree: Option<PointIndex>,
+}
+
+impl Nearest {
+    fn new(graph: &FaceGraph, label: &[Option<usize>], keep: impl Fn(usize) -> bool) -> Self {
+        let faces: Vec<usize> = (0..label.len()).filter(|&f| label[f].is_some_and(&keep)).collect();
+        let labels = faces.iter().map(|&f| label[f].unwrap_or(0)).collect();
+        let tree = (!faces.is_empty()).then(|| PointIndex::new(&faces.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>()));
+        Nearest { labels, tree }
+    }
+
+    fn label(&self, at: [f64; 3]) -> Option<usize> {
+        self.tree.as_ref().map(|t| self.labels[t.nearest(at)])
+    }
+}
+
+/// #K: whether each label lies on lenses (`lenses`, #F) for at least `LENS_LABEL_SHARE` of
+/// its labelled area.
+fn lens_labels(label: &[Option<usize>], lenses: &[bool], areas: &[f64], classes: usize) -> Vec<bool> {
+    let (mut on_lens, mut total) = (vec![0.0; classes], vec![0.0; classes]);
+    for f in (0..label.len()).filter(|&f| label[f].is_some()) {
+        let l = label[f].unwrap_or(0);
+        total[l] += areas[f];
+        if lenses[f] {
+            on_lens[l] += areas[f];
+        }
+    }
+    (0..classes).map(|l| total[l] > 0.0 && on_lens[l] >= LENS_LABEL_SHARE * total[l]).collect()
+}
+
+/// A lens welded to its rim may lend a little of the lens label to the rim's edge.
+const LENS_LABEL_SHARE: f64 = 0.9;
 
 /// Per piece (#P), the area each label holds on it among the labelled faces.
 fn labels_held(label: &[Option<usize>], pieces: &[usize], areas: &[f64], classes: usize) -> Vec<Vec<f64>> {

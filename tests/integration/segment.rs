@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, PieceStructure, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -429,10 +429,36 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
     let walked = p.clone();
-    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], || (vec![0, 0, 1, 2], vec![None; 3])), 2);
+    let structure = |mirrors: Vec<Option<usize>>, lenses: Vec<bool>| move || PieceStructure { pieces: vec![0, 0, 1, 2], mirrors, lenses };
+    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], structure(vec![None; 3], vec![false; 4])), 2);
     assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
     // Face 3's piece the mirror image of faces 0–1's: it takes their label, not its neighbour's.
-    let mut p = walked;
-    label_unreached(&mut p, &graph, &[1.0; 4], || (vec![0, 0, 1, 2], vec![Some(2), None, Some(0)]));
+    let mut p = walked.clone();
+    label_unreached(&mut p, &graph, &[1.0; 4], structure(vec![Some(2), None, Some(0)], vec![false; 4]));
     assert_eq!(argmax(&p), vec![0, 0, 1, 0]);
+    // Face 2 a lens, its label on lenses only: face 3, no lens, does not take it from beside it;
+    // a lens would.
+    let mut p = walked.clone();
+    label_unreached(&mut p, &graph, &[1.0; 4], structure(vec![None; 3], vec![false, false, true, false]));
+    assert_eq!(argmax(&p), vec![0, 0, 1, 0]);
+    let mut p = walked;
+    label_unreached(&mut p, &graph, &[1.0; 4], structure(vec![None; 3], vec![false, false, true, true]));
+    assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
+}
+
+#[test]
+fn unclicked_rims_of_a_frame_in_pieces_take_the_front_s_label_not_their_lens_s() {
+    // Three clicks per part on a generated aviator of 22 pieces: the front's fell on its bridge
+    // bars and end pieces, none on a rim, and the rims took the lens label from the lenses
+    // they hold (0.805 of the surface right).
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    for style in PiecesStyle::ALL {
+        let frame = generate_frame_in_pieces(style);
+        let mesh = load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+        let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+        let s = Segmenter::new(mesh, &EigsOptions::default());
+        let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 3, 1);
+        let accuracy = area_accuracy(&s.segment(&seeds, 5, Method::Default).unwrap(), &truth, &s.areas);
+        assert!(accuracy >= 0.99, "{}: {accuracy:.4}", style.name());
+    }
 }
