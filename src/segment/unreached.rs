@@ -1,5 +1,6 @@
 use super::FaceGraph;
-use crate::mesh::PointIndex;
+use crate::mesh::trimesh::{norm, sub};
+use crate::mesh::{BoundingBox, PointIndex};
 use nalgebra::DMatrix;
 use std::collections::{HashMap, VecDeque};
 
@@ -8,7 +9,8 @@ use std::collections::{HashMap, VecDeque};
 /// probabilities underflowed on (behind strong creases); else, for a piece with no seed and no
 /// link to one, one label for all of them in each connected piece (`pieces()`, #F, asked for
 /// only then) — the one their nearest labelled faces by centroid give most of their area
-/// (`areas`, #F) — so that no piece takes a label by accident and none is split between two (a
+/// (`areas`, #F), counting only the faces that touch a labelled face where some do (a rim takes
+/// the label of the bridge bar it holds, not that of a hinge beyond its end piece) — so that no piece takes a label by accident and none is split between two (a
 /// temple half front where it nears the hinge); a piece whose mirror image across the frame's
 /// plane of symmetry was reached takes instead the label most of its partner's area holds (a
 /// temple seeded on one side only). A label held on lenses only is a lens's: a piece that is no
@@ -25,17 +27,8 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], s
     spread_over_graph(graph, &mut label);
     if label.iter().any(Option::is_none) {
         let PieceStructure { pieces, mirrors, lenses } = structure();
-        let lens_label = lens_labels(&label, &lenses, areas, p.ncols());
-        let [others, lensy] = [false, true].map(|lens| Nearest::new(graph, &label, |l| lens_label[l] == lens));
-        let all = Nearest::new(graph, &label, |_| true);
         let group = unreached_groups(graph, &label, &pieces);
-        // Each face's nearest labelled face votes with its area: the piece is one part.
-        let mut votes = HashMap::<usize, Vec<f64>>::new();
-        for f in (0..label.len()).filter(|&f| label[f].is_none()) {
-            let own = if lenses[f] { &lensy } else { &others };
-            let nearest = own.label(graph.centroids[f]).or_else(|| all.label(graph.centroids[f])).unwrap_or(0);
-            votes.entry(group[f]).or_insert_with(|| vec![0.0; p.ncols()])[nearest] += areas[f];
-        }
+        let votes = group_votes(graph, &label, &group, &lenses, areas, p.ncols());
         let held = labels_held(&label, &pieces, areas, p.ncols());
         let mut most: HashMap<usize, usize> = votes.into_iter().map(|(k, v)| (k, largest(&v))).collect();
         // A group below the pieces' count is a whole piece no walk reached.
@@ -57,6 +50,28 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], s
     unreached
 }
 
+/// Per group of unreached faces (`group`, #F), the area each label gets: each face's nearest
+/// labelled face by centroid votes with its area, a lens's label (`lens_labels`) only for lenses
+/// and another only for the rest where they have one; only the faces touching their nearest
+/// labelled face (within `CONTACT_GAP` of the diagonal) vote where any does.
+fn group_votes(graph: &FaceGraph, label: &[Option<usize>], group: &[usize], lenses: &[bool], areas: &[f64], classes: usize) -> HashMap<usize, Vec<f64>> {
+    let lens_label = lens_labels(label, lenses, areas, classes);
+    let [others, lensy] = [false, true].map(|lens| Nearest::new(graph, label, |l| lens_label[l] == lens));
+    let all = Nearest::new(graph, label, |_| true);
+    let contact = CONTACT_GAP * BoundingBox::of(&graph.centroids).map_or(0.0, |b| b.diagonal());
+    let mut votes = HashMap::<usize, [Vec<f64>; 2]>::new();
+    for f in (0..label.len()).filter(|&f| label[f].is_none()) {
+        let own = if lenses[f] { &lensy } else { &others };
+        let (nearest, distance) = own.label(graph.centroids[f]).or_else(|| all.label(graph.centroids[f])).unwrap_or((0, 0.0));
+        let [anywhere, touching] = votes.entry(group[f]).or_insert_with(|| [vec![0.0; classes], vec![0.0; classes]]);
+        anywhere[nearest] += areas[f];
+        if distance <= contact {
+            touching[nearest] += areas[f];
+        }
+    }
+    votes.into_iter().map(|(k, [anywhere, touching])| (k, if touching.iter().any(|&a| a > 0.0) { touching } else { anywhere })).collect()
+}
+
 /// What [`label_unreached`] needs of a frame's structure, each asked for only when a piece
 /// was not reached.
 pub struct PieceStructure {
@@ -71,6 +86,7 @@ pub struct PieceStructure {
 /// The labelled faces whose label passes a test, for the nearest of them by centroid.
 struct Nearest {
     labels: Vec<usize>,
+    points: Vec<[f64; 3]>,
     tree: Option<PointIndex>,
 }
 
@@ -78,12 +94,16 @@ impl Nearest {
     fn new(graph: &FaceGraph, label: &[Option<usize>], keep: impl Fn(usize) -> bool) -> Self {
         let faces: Vec<usize> = (0..label.len()).filter(|&f| label[f].is_some_and(&keep)).collect();
         let labels = faces.iter().map(|&f| label[f].unwrap_or(0)).collect();
-        let tree = (!faces.is_empty()).then(|| PointIndex::new(&faces.iter().map(|&f| graph.centroids[f]).collect::<Vec<_>>()));
-        Nearest { labels, tree }
+        let points: Vec<[f64; 3]> = faces.iter().map(|&f| graph.centroids[f]).collect();
+        let tree = (!faces.is_empty()).then(|| PointIndex::new(&points));
+        Nearest { labels, points, tree }
     }
 
-    fn label(&self, at: [f64; 3]) -> Option<usize> {
-        self.tree.as_ref().map(|t| self.labels[t.nearest(at)])
+    fn label(&self, at: [f64; 3]) -> Option<(usize, f64)> {
+        self.tree.as_ref().map(|t| {
+            let i = t.nearest(at);
+            (self.labels[i], norm(sub(self.points[i], at)))
+        })
     }
 }
 
@@ -100,6 +120,10 @@ fn lens_labels(label: &[Option<usize>], lenses: &[bool], areas: &[f64], classes:
     }
     (0..classes).map(|l| total[l] > 0.0 && on_lens[l] >= LENS_LABEL_SHARE * total[l]).collect()
 }
+
+/// Touching, as a share of the frame's diagonal: 0.002 and 0.02 measure the same
+/// (docs/segmentation.md, 2026-12-20).
+const CONTACT_GAP: f64 = 0.005;
 
 /// A lens welded to its rim may lend a little of the lens label to the rim's edge.
 const LENS_LABEL_SHARE: f64 = 0.9;

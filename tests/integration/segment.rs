@@ -447,18 +447,36 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
 }
 
 #[test]
+fn a_piece_no_walk_reached_takes_the_label_it_touches_before_a_nearer_looking_one() {
+    // Faces 2–5, a piece of their own: face 2 touches face 0 (label 0); faces 3–5, most of the
+    // piece, lie nearest face 1 (label 1) without touching it. A rim holding a bridge bar at one
+    // end and passing near a hinge took the hinge's label.
+    let centroids = vec![[0.0, 0.0, 0.0], [3.0, 1.0, 0.0], [0.001, 0.0, 0.0], [2.0, 0.0, 0.0], [2.5, 0.0, 0.0], [3.0, 0.0, 0.0]];
+    let neighbours = vec![vec![], vec![], vec![(3, 1.0)], vec![(2, 1.0), (4, 1.0)], vec![(3, 1.0), (5, 1.0)], vec![(4, 1.0)]];
+    let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
+    let mut p = DMatrix::zeros(6, 2);
+    (p[(0, 0)], p[(1, 1)]) = (1.0, 1.0);
+    let structure = || PieceStructure { pieces: vec![0, 1, 2, 2, 2, 2], mirrors: vec![None; 3], lenses: vec![false; 6] };
+    assert_eq!(label_unreached(&mut p, &graph, &[1.0; 6], structure), 4);
+    assert_eq!(argmax(&p), vec![0, 1, 0, 0, 0, 0]);
+}
+
+#[test]
 fn unclicked_rims_of_a_frame_in_pieces_take_the_front_s_label_not_their_lens_s() {
     // Three clicks per part on a generated aviator of 22 pieces: the front's fell on its bridge
     // bars and end pieces, none on a rim, and the rims took the lens label from the lenses
-    // they hold (0.805 of the surface right).
+    // they hold (0.805 of the surface right). At one click, the front's on the brow bar, they
+    // took the hinges' (0.810).
     use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
     for style in PiecesStyle::ALL {
         let frame = generate_frame_in_pieces(style);
         let mesh = load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
         let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
         let s = Segmenter::new(mesh, &EigsOptions::default());
-        let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, 3, 1);
-        let accuracy = area_accuracy(&s.segment(&seeds, 5, Method::Default).unwrap(), &truth, &s.areas);
-        assert!(accuracy >= 0.99, "{}: {accuracy:.4}", style.name());
+        for (per, least) in [(3, 0.99), (1, 0.96)] {
+            let seeds = simulate_seeds(&s.mesh.welded.mesh, &s.graph, &truth, per, per / 3);
+            let accuracy = area_accuracy(&s.segment(&seeds, 5, Method::Default).unwrap(), &truth, &s.areas);
+            assert!(accuracy >= least, "{} at {per} per part: {accuracy:.4}", style.name());
+        }
     }
 }
