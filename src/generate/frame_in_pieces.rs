@@ -150,8 +150,9 @@ fn side_pieces(style: PiecesStyle, s: &Shape, side: f64) -> Vec<(&'static str, u
 fn temple_pieces(style: PiecesStyle, hinge: [f64; 3], side: f64, r: f64) -> Vec<(&'static str, u32, TriMesh)> {
     let x = hinge[0];
     let (y, z) = (hinge[1], hinge[2] - 0.015);
-    let straight = bezier([x, y, z], [x + side * 0.02, y, -0.4], [x + side * 0.045, y - 0.01, -0.78], 60);
-    let bend = bezier([x + side * 0.045, y - 0.01, -0.74], [x + side * 0.05, y - 0.02, -0.92], [x + side * 0.05, y - 0.2, -0.98], 30);
+    // As long as the frame is wide, as real temples are (135–145 mm on a 140 mm front).
+    let straight = bezier([x, y, z], [x + side * 0.02, y, -0.55], [x + side * 0.045, y - 0.01, -1.08], 80);
+    let bend = bezier([x + side * 0.045, y - 0.01, -1.04], [x + side * 0.05, y - 0.02, -1.22], [x + side * 0.05, y - 0.2, -1.28], 30);
     if style == PiecesStyle::Browline {
         let whole: Vec<[f64; 3]> = straight.iter().chain(&bend[1..]).copied().collect();
         return vec![("Temple", TEMPLE, tube(&whole, false, (0.9 * r, 2.2 * r), 14, UP))];

@@ -1,4 +1,5 @@
 use super::front_width::front_width;
+use super::hanging_pieces::with_hanging_pieces;
 use super::principal_spreads::principal_spreads;
 use super::{front_view, LoadedMesh};
 use nalgebra::Vector3;
@@ -21,8 +22,9 @@ const MOST_SHARE: f64 = 0.5;
 
 /// #P connected pieces of `mesh` (its `face_pieces`; `areas`: #F welded faces): whether each is
 /// a temple folded behind the front — long and thin, running across nearly the frame's whole
-/// width, apart in depth from the other pieces. The depth's sign is not read: a folded frame's
-/// front view may face either way. All false on a frame whose temples are open.
+/// width, apart in depth from the other pieces — with the pieces hanging on such a temple alone
+/// (`with_hanging_pieces`: its tips). The depth's sign is not read: a folded frame's front view
+/// may face either way. All false on a frame whose temples are open.
 pub fn folded_temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let view = front_view(m);
@@ -43,5 +45,6 @@ pub fn folded_temple_pieces(mesh: &LoadedMesh, areas: &[f64]) -> Vec<bool> {
         moment / area.max(f64::MIN_POSITIVE)
     };
     let front = depth_of(&mut (0..faces.len()).filter(|&k| !shaped[k]).flat_map(|k| faces[k].iter()));
-    (0..faces.len()).map(|k| shaped[k] && (depth_of(&mut faces[k].iter()) - front).abs() >= LEAST_APART * width).collect()
+    let folded: Vec<bool> = (0..faces.len()).map(|k| shaped[k] && (depth_of(&mut faces[k].iter()) - front).abs() >= LEAST_APART * width).collect();
+    with_hanging_pieces(mesh, &folded)
 }

@@ -4,6 +4,7 @@ mod error;
 mod external;
 mod filled_share;
 mod folded_temple_pieces;
+mod hanging_pieces;
 mod front_view;
 mod front_width;
 mod gltf;

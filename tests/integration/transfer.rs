@@ -385,9 +385,9 @@ fn temples_folded_behind_the_front_are_found() {
         let area_where = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| folded.areas[f]).sum::<f64>();
         let (false_found, true_found, temples) = (area_where(&|f| found[piece[f]] && truth[f] != temple), area_where(&|f| found[piece[f]] && truth[f] == temple), area_where(&|f| truth[f] == temple));
         eprintln!("{}: folded temples found {:.3} of the temples' area", s.mesh.name, true_found / temples);
-        // Sport-b307's rubber tips and hinge parts, pieces of their own, are no temples alone
-        // (0.79 of its temples' area found).
-        assert!(false_found == 0.0 && true_found >= 0.75 * temples, "{}: {false_found} wrongly, {true_found} of {temples}", s.mesh.name);
+        // Sport-b307's rubber tips, pieces of their own hanging on its wires, are found with
+        // them (alone, 0.79 of its temples' area); its hinge parts, touching the front too, not.
+        assert!(false_found == 0.0 && true_found >= 0.95 * temples, "{}: {false_found} wrongly, {true_found} of {temples}", s.mesh.name);
     }
 }
 
@@ -685,4 +685,39 @@ fn frames_in_pieces_whose_temples_open_flat_transfer_by_their_fronts() {
         let accuracy = area_accuracy(&got.labels, truth, &target.areas);
         assert!(accuracy >= 0.99, "{pair}, in pieces ({:?}): {accuracy:.4}", got.rule);
     }
+}
+
+#[test]
+fn temples_turned_at_their_hinges_take_their_tips_with_them() {
+    // A generated aviator's temples are a wire and a tip sleeve, two pieces each: turned one by
+    // one about its own front end, a tip left its wire.
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let frame = generate_frame_in_pieces(PiecesStyle::Aviator);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let folded = splay_temples(&mesh, &truth, 0, -80.0);
+    let centres = |m: &lunette::mesh::LoadedMesh| -> Vec<[f64; 3]> {
+        let mut sums = vec![([0.0; 3], 0.0); m.topology.components];
+        for (v, p) in m.welded.mesh.positions.iter().enumerate() {
+            let s = &mut sums[m.topology.vertex_component[v] as usize];
+            (0..3).for_each(|k| s.0[k] += p[k]);
+            s.1 += 1.0;
+        }
+        sums.into_iter().map(|(c, n)| c.map(|x| x / n)).collect()
+    };
+    let (before, after) = (centres(&mesh), centres(&folded));
+    let piece = mesh.face_pieces();
+    let temples: std::collections::BTreeSet<usize> = (0..truth.len()).filter(|&f| truth[f] == 0).map(|f| piece[f]).collect();
+    let temples: Vec<usize> = temples.into_iter().collect();
+    assert_eq!(temples.len(), 4, "two wires and two tips");
+    let apart = |c: &[[f64; 3]], a: usize, b: usize| (0..3).map(|k| (c[a][k] - c[b][k]).powi(2)).sum::<f64>().sqrt();
+    let mut moved = 0;
+    for &a in &temples {
+        moved += usize::from(apart(&[before[a], after[a]], 0, 1) > 1e-3);
+        for &b in temples.iter().filter(|&&b| b != a && before[b][0].signum() == before[a][0].signum()) {
+            let (was, is) = (apart(&before, a, b), apart(&after, a, b));
+            assert!((was - is).abs() < 1e-9, "pieces {a} and {b}: {was} apart, then {is}");
+        }
+    }
+    assert_eq!(moved, 4, "every temple piece turned");
 }
