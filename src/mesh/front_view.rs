@@ -6,6 +6,10 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 /// sense of it is kept.
 const FILE_AXIS_TRUSTED: f64 = 0.7;
 
+/// Depth and height variances this alike leave their axes to chance (a front with its temples
+/// folded behind it: 0.98 on a generated one): the file's forward decides between them.
+const AMBIGUOUS_DEPTH: f64 = 0.8;
+
 /// The skewness along a long axis above which a frame has temples: 0.53–2.8 on the PSB and real
 /// frames, 1.6 on the generated one with temples, 0.17 on its front alone.
 const TEMPLES_SKEW: f64 = 0.35;
@@ -31,8 +35,17 @@ pub fn front_view(mesh: &TriMesh) -> Matrix3<f64> {
     // Temples make one of the two long axes lopsided; a front alone is thinnest in depth.
     let lopsided = if skew(&axes[0]).abs() > skew(&axes[1]).abs() { 0 } else { 1 };
     let depth_index = if skew(&axes[lopsided]).abs() >= TEMPLES_SKEW { lopsided } else { 2 };
-    let depth = axes.remove(depth_index).1;
-    let height = axes[1].1;
+    let (mut depth, mut height) = (axes[depth_index].1, axes[if depth_index == 2 { 1 } else { 2 }].1);
+    if depth_index != 0 && axes[2].0 >= AMBIGUOUS_DEPTH * axes[1].0 {
+        // Temples folded behind a front make its height and depth alike: within their plane,
+        // the file's forward is the better guess where it lies in it.
+        let forward = Vector3::z() - axes[0].1 * axes[0].1.dot(&Vector3::z());
+        if forward.norm() >= FILE_AXIS_TRUSTED {
+            depth = forward.normalize();
+            height = depth.cross(&axes[0].1);
+        }
+    }
+    axes.remove(depth_index);
     // The viewer looks from the end opposite the temples' long tail, unless the file says.
     let z = match depth.dot(&Vector3::z()) {
         d if d.abs() >= FILE_AXIS_TRUSTED => depth * d.signum(),

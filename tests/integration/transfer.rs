@@ -721,3 +721,22 @@ fn temples_turned_at_their_hinges_take_their_tips_with_them() {
     }
     assert_eq!(moved, 4, "every temple piece turned");
 }
+
+#[test]
+fn opaque_lenses_are_found_with_the_temples_folded_behind_them() {
+    // Folded behind a generated browline's front, its temples made the frame's height and
+    // depth alike (variances 0.98 of each other): the front view's depth came out tilted by 55°
+    // and neither opaque lens was found (from sport-b307, 0.5523 of the surface right).
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let frame = generate_frame_in_pieces(PiecesStyle::Browline);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    for degrees in [0.0, -80.0] {
+        let turned = splay_temples(&mesh, &truth, 0, degrees);
+        let found = lunette::mesh::lens_faces(&turned);
+        let areas = turned.welded.mesh.face_areas();
+        let area_where = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| areas[f]).sum::<f64>();
+        let (right, wrong, lenses) = (area_where(&|f| found[f] && truth[f] == 2), area_where(&|f| found[f] && truth[f] != 2), area_where(&|f| truth[f] == 2));
+        assert!(wrong == 0.0 && right >= 0.99 * lenses, "temples turned {degrees}°: {right} of {lenses} found, {wrong} wrongly");
+    }
+}
