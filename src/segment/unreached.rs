@@ -10,8 +10,9 @@ use std::collections::{HashMap, VecDeque};
 /// link to one, one label for all of them in each connected piece (`pieces()`, #F, asked for
 /// only then) — the one their nearest labelled faces by centroid give most of their area
 /// (`areas`, #F), counting only the faces that touch a labelled face where some do (a rim takes
-/// the label of the bridge bar it holds, not that of a hinge beyond its end piece) — so that no piece takes a label by accident and none is split between two (a
-/// temple half front where it nears the hinge); a piece whose mirror image across the frame's
+/// the label of the bridge bar it holds, not that of a hinge beyond its end piece) — so that
+/// no piece takes a label by accident and none is split between two (a temple half front
+/// where it nears the hinge); a piece whose mirror image across the frame's
 /// plane of symmetry was reached takes instead the label most of its partner's area holds (a
 /// temple seeded on one side only). A label held on lenses only is a lens's: a piece that is no
 /// lens does not take it from a lens beside it (a rim around its lens), and a lens takes it
@@ -121,7 +122,7 @@ fn lens_labels(label: &[Option<usize>], lenses: &[bool], areas: &[f64], classes:
     (0..classes).map(|l| total[l] > 0.0 && on_lens[l] >= LENS_LABEL_SHARE * total[l]).collect()
 }
 
-/// Touching, as a share of the frame's diagonal: 0.002 and 0.02 measure the same
+/// Touching, as a share of the frame's diagonal: 0.002 and 0.02 measure within 0.0015 of it
 /// (docs/segmentation.md, 2026-12-20).
 const CONTACT_GAP: f64 = 0.005;
 
