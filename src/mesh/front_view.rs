@@ -35,17 +35,7 @@ pub fn front_view(mesh: &TriMesh) -> Matrix3<f64> {
     // Temples make one of the two long axes lopsided; a front alone is thinnest in depth.
     let lopsided = if skew(&axes[0]).abs() > skew(&axes[1]).abs() { 0 } else { 1 };
     let depth_index = if skew(&axes[lopsided]).abs() >= TEMPLES_SKEW { lopsided } else { 2 };
-    let (mut depth, mut height) = (axes[depth_index].1, axes[if depth_index == 2 { 1 } else { 2 }].1);
-    if depth_index != 0 && axes[2].0 >= AMBIGUOUS_DEPTH * axes[1].0 {
-        // Temples folded behind a front make its height and depth alike: within their plane,
-        // the file's forward is the better guess where it lies in it.
-        let forward = Vector3::z() - axes[0].1 * axes[0].1.dot(&Vector3::z());
-        if forward.norm() >= FILE_AXIS_TRUSTED {
-            depth = forward.normalize();
-            height = depth.cross(&axes[0].1);
-        }
-    }
-    axes.remove(depth_index);
+    let (depth, height) = file_forward_if_ambiguous(&axes, depth_index).unwrap_or((axes[depth_index].1, axes[if depth_index == 2 { 1 } else { 2 }].1));
     // The viewer looks from the end opposite the temples' long tail, unless the file says.
     let z = match depth.dot(&Vector3::z()) {
         d if d.abs() >= FILE_AXIS_TRUSTED => depth * d.signum(),
@@ -62,6 +52,21 @@ pub fn front_view(mesh: &TriMesh) -> Matrix3<f64> {
     };
     let x = y.cross(&z);
     Matrix3::from_rows(&[x.transpose(), y.transpose(), z.transpose()])
+}
+
+/// (depth, height) from the file's forward within the plane of the two principal axes beside
+/// the width (`axes`, by variance, descending) when the depth is one of them and their
+/// variances are alike — temples folded behind a front make them so, and leave the axes in
+/// that plane to chance — if the forward lies near that plane.
+fn file_forward_if_ambiguous(axes: &[(f64, Vector3<f64>)], depth_index: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+    if depth_index == 0 || axes[2].0 < AMBIGUOUS_DEPTH * axes[1].0 {
+        return None;
+    }
+    let forward = Vector3::z() - axes[0].1 * axes[0].1.dot(&Vector3::z());
+    (forward.norm() >= FILE_AXIS_TRUSTED).then(|| {
+        let depth = forward.normalize();
+        (depth, depth.cross(&axes[0].1))
+    })
 }
 
 /// The extent of `mesh` along the x (width) of `view` (from `front_view`): the frame's width
