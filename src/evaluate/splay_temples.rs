@@ -1,8 +1,8 @@
-use crate::mesh::{front_view, BoundingBox, LoadedMesh, PointIndex};
+use crate::mesh::{front_view, touching_pieces, LoadedMesh};
 use nalgebra::{Rotation3, Vector3};
 
 /// `mesh` with each arm — connected pieces whose area is mostly of `temple` in `truth` (#F
-/// welded faces), with those touching it (a tip sleeve on its wire) — turned outward by
+/// welded faces), joined where they touch (a tip sleeve on its wire) — turned outward by
 /// `degrees` (inward when negative) about the upright axis through its end nearest the front,
 /// its hinge: the same frame with its temples opened otherwise. Only the welded positions
 /// move; pieces, parts and face order are kept.
@@ -14,13 +14,9 @@ pub fn splay_temples(mesh: &LoadedMesh, truth: &[u32], temple: u32, degrees: f64
         temple_excess[piece] += if truth[f] == temple { areas[f] } else { -areas[f] };
     }
     let in_view: Vec<Vector3<f64>> = mesh.welded.mesh.positions.iter().map(|&p| view * Vector3::from(p)).collect();
-    let pieces: Vec<Vec<usize>> = (0..temple_excess.len())
-        .filter(|&k| temple_excess[k] > 0.0)
-        .map(|k| (0..in_view.len()).filter(|&v| mesh.topology.vertex_component[v] as usize == k).collect())
-        .collect();
-    let gap = ARM_GAP * BoundingBox::of(&mesh.welded.mesh.positions).map_or(0.0, |b| b.diagonal());
+    let is_temple: Vec<bool> = temple_excess.iter().map(|&a| a > 0.0).collect();
     let mut out = mesh.clone();
-    for vertices in arms(&pieces, &mesh.welded.mesh.positions, gap) {
+    for vertices in arms(mesh, &is_temple) {
         // The view looks from +z; temples go towards −z from their hinges.
         let Some(hinge) = vertices.iter().map(|&v| in_view[v]).max_by(|a, b| a.z.total_cmp(&b.z)) else { continue };
         let outward = if hinge.x < 0.0 { 1.0 } else { -1.0 };
@@ -33,25 +29,23 @@ pub fn splay_temples(mesh: &LoadedMesh, truth: &[u32], temple: u32, degrees: f64
     out
 }
 
-/// Pieces within this share of the diagonal of each other are one arm.
-const ARM_GAP: f64 = 0.005;
-
-/// The vertices of each arm: `pieces` (vertex lists) joined where a vertex of one lies within
-/// `gap` of another's.
-fn arms(pieces: &[Vec<usize>], positions: &[[f64; 3]], gap: f64) -> Vec<Vec<usize>> {
-    let mut arm: Vec<usize> = (0..pieces.len()).collect();
-    let indices: Vec<PointIndex> = pieces.iter().map(|vs| PointIndex::new(&vs.iter().map(|&v| positions[v]).collect::<Vec<_>>())).collect();
-    for a in 0..pieces.len() {
-        for b in a + 1..pieces.len() {
-            if pieces[b].iter().any(|&v| indices[a].any_within(positions[v], gap)) {
-                let (from, to) = (arm[b], arm[a]);
-                arm.iter_mut().filter(|k| **k == from).for_each(|k| *k = to);
-            }
+/// The vertices of each arm: the `temple` pieces (#P) joined where they touch
+/// (`touching_pieces`).
+fn arms(mesh: &LoadedMesh, temple: &[bool]) -> Vec<Vec<usize>> {
+    let touching = touching_pieces(mesh);
+    let mut arm: Vec<usize> = (0..temple.len()).collect();
+    for a in (0..temple.len()).filter(|&a| temple[a]) {
+        for &b in touching[a].iter().filter(|&&b| temple[b]) {
+            let (from, to) = (arm[b], arm[a]);
+            arm.iter_mut().filter(|k| **k == from).for_each(|k| *k = to);
         }
     }
-    let mut out: Vec<Vec<usize>> = vec![Vec::new(); pieces.len()];
-    for (k, vs) in pieces.iter().enumerate() {
-        out[arm[k]].extend(vs);
+    let mut out: Vec<Vec<usize>> = vec![Vec::new(); temple.len()];
+    for v in 0..mesh.welded.mesh.vertex_count() {
+        let k = mesh.topology.vertex_component[v] as usize;
+        if temple[k] {
+            out[arm[k]].push(v);
+        }
     }
     out.retain(|vs| !vs.is_empty());
     out

@@ -24,6 +24,11 @@ impl PointIndex {
         self.tree.locate_within_distance(p, radius * radius).next().is_some()
     }
 
+    /// The indices of the points within `radius` of `p`, in no order.
+    pub fn all_within(&self, p: [f64; 3], radius: f64) -> impl Iterator<Item = usize> + '_ {
+        self.tree.locate_within_distance(p, radius * radius).map(|n| n.data)
+    }
+
     /// The indices of the `k` points nearest to `p`, nearest first.
     pub fn nearest_k(&self, p: [f64; 3], k: usize) -> Vec<usize> {
         self.tree.nearest_neighbor_iter(p).take(k).map(|n| n.data).collect()
