@@ -46,6 +46,8 @@ pub struct Segmenter {
     parts: Vec<u32>,
     /// Per piece, its mirror image (`mirror_pieces`), found when a piece goes unreached.
     mirrors: OnceLock<Vec<Option<usize>>>,
+    /// #F: whether each face is in a lens (`lens_faces`), found when a piece is not reached.
+    lenses: OnceLock<Vec<bool>>,
     /// The frame's plane of symmetry, found when seeds are mirrored onto unseeded pieces.
     reflection: OnceLock<Reflection>,
 }
@@ -60,7 +62,7 @@ impl Segmenter {
         let parts = face_parts(&mesh, file);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), reflection: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), lenses: OnceLock::new(), reflection: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -219,7 +221,7 @@ impl Segmenter {
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
         let mirrors = || self.mirrors.get_or_init(|| mirror_pieces(&self.mesh, &self.areas)).clone();
-        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: lens_faces(&self.mesh) });
+        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: self.lenses.get_or_init(|| lens_faces(&self.mesh)).clone() });
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);
