@@ -19,34 +19,18 @@ pub fn write_glb(mesh: &TriMesh, labelling: Option<(&[u32], &[ExportLabel])>) ->
             .filter(|(_, faces)| !faces.is_empty())
             .collect(),
     };
-    let mut bin = Vec::new();
-    let (mut views, mut accessors, mut primitives) = (Vec::new(), Vec::new(), Vec::new());
-    let mut push = |bin: &mut Vec<u8>, data: Vec<u8>, accessor: serde_json::Value| -> usize {
-        while bin.len() % 4 != 0 {
-            bin.push(0);
-        }
-        views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": data.len()}));
-        bin.extend(data);
-        let mut a = accessor;
-        a["bufferView"] = json!(views.len() - 1);
-        accessors.push(a);
-        accessors.len() - 1
-    };
+    let mut chunks = Chunks::default();
+    let mut primitives = Vec::new();
     for (label, faces) in &groups {
-        let corners: Vec<[f64; 3]> = faces.iter().flat_map(|&f| mesh.corners(f)).collect();
-        let (lo, hi) = bounds(&corners);
-        let pos = push(&mut bin, f32_bytes(corners.iter().flatten().copied()), json!({
-            "componentType": 5126, "type": "VEC3", "count": corners.len(), "min": lo, "max": hi}));
-        let idx = push(&mut bin, (0..corners.len() as u32).flat_map(u32::to_le_bytes).collect(), json!({
-            "componentType": 5125, "type": "SCALAR", "count": corners.len()}));
+        let (pos, idx, count) = chunks.push_triangles(mesh, faces.iter().copied());
         let mut attributes = json!({"POSITION": pos});
         let mut primitive = json!({"indices": idx, "mode": 4});
         if let (Some(l), Some((_, names))) = (label, labelling) {
             let c = names[*l].color;
-            attributes["COLOR_0"] = json!(push(&mut bin, f32_bytes((0..corners.len()).flat_map(|_| c.map(f64::from))), json!({
-                "componentType": 5126, "type": "VEC3", "count": corners.len()})));
-            attributes["_FEATURE_ID_0"] = json!(push(&mut bin, f32_bytes((0..corners.len()).map(|_| *l as f64)), json!({
-                "componentType": 5126, "type": "SCALAR", "count": corners.len()})));
+            attributes["COLOR_0"] = json!(chunks.push(f32_bytes((0..count).flat_map(|_| c.map(f64::from))), json!({
+                "componentType": 5126, "type": "VEC3", "count": count})));
+            attributes["_FEATURE_ID_0"] = json!(chunks.push(f32_bytes((0..count).map(|_| *l as f64)), json!({
+                "componentType": 5126, "type": "SCALAR", "count": count})));
             primitive["material"] = json!(l);
             primitive["extensions"] = json!({"EXT_mesh_features": {"featureIds": [{"featureCount": names.len(), "attribute": 0, "label": "part"}]}});
         }
@@ -57,21 +41,55 @@ pub fn write_glb(mesh: &TriMesh, labelling: Option<(&[u32], &[ExportLabel])>) ->
         "asset": {"version": "2.0", "generator": "Lunette"},
         "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
         "meshes": [{"primitives": primitives}],
-        "buffers": [{"byteLength": bin.len()}], "bufferViews": views, "accessors": accessors,
+        "buffers": [{"byteLength": chunks.bin.len()}], "bufferViews": chunks.views, "accessors": chunks.accessors,
     });
     if let Some((_, names)) = labelling {
         doc["materials"] = names.iter().map(|n| json!({"name": n.name, "pbrMetallicRoughness": {
             "baseColorFactor": [n.color[0], n.color[1], n.color[2], 1.0], "metallicFactor": 0.0}})).collect();
         doc["extensionsUsed"] = json!(["EXT_mesh_features"]);
     }
-    glb_container(&doc.to_string(), bin)
+    glb_container(&doc.to_string(), chunks.bin)
 }
 
-pub(super) fn f32_bytes(values: impl Iterator<Item = f64>) -> Vec<u8> {
+/// A GLB's binary chunk as it is filled, with its buffer views and accessors.
+#[derive(Default)]
+pub(super) struct Chunks {
+    pub bin: Vec<u8>,
+    pub views: Vec<serde_json::Value>,
+    pub accessors: Vec<serde_json::Value>,
+}
+
+impl Chunks {
+    /// Appends `data` (4-byte aligned) as a view with `accessor` on it; returns the accessor's index.
+    pub fn push(&mut self, data: Vec<u8>, mut accessor: serde_json::Value) -> usize {
+        while self.bin.len() % 4 != 0 {
+            self.bin.push(0);
+        }
+        self.views.push(json!({"buffer": 0, "byteOffset": self.bin.len(), "byteLength": data.len()}));
+        self.bin.extend(data);
+        accessor["bufferView"] = json!(self.views.len() - 1);
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+
+    /// Appends `faces` of `mesh` as unindexed triangles: (positions accessor, indices accessor,
+    /// corner count).
+    pub fn push_triangles(&mut self, mesh: &TriMesh, faces: impl Iterator<Item = usize>) -> (usize, usize, usize) {
+        let corners: Vec<[f64; 3]> = faces.flat_map(|f| mesh.corners(f)).collect();
+        let (lo, hi) = bounds(&corners);
+        let position = self.push(f32_bytes(corners.iter().flatten().copied()), json!({
+            "componentType": 5126, "type": "VEC3", "count": corners.len(), "min": lo, "max": hi}));
+        let indices = self.push((0..corners.len() as u32).flat_map(u32::to_le_bytes).collect(), json!({
+            "componentType": 5125, "type": "SCALAR", "count": corners.len()}));
+        (position, indices, corners.len())
+    }
+}
+
+fn f32_bytes(values: impl Iterator<Item = f64>) -> Vec<u8> {
     values.flat_map(|v| (v as f32).to_le_bytes()).collect()
 }
 
-pub(super) fn bounds(points: &[[f64; 3]]) -> ([f32; 3], [f32; 3]) {
+fn bounds(points: &[[f64; 3]]) -> ([f32; 3], [f32; 3]) {
     let mut lo = [f32::MAX; 3];
     let mut hi = [f32::MIN; 3];
     for p in points {
