@@ -34,6 +34,13 @@ impl CreaseSteps {
 
 /// Distance (#F) from the nearest of `sources` (faces) along `steps`.
 pub fn crease_distance(steps: &CreaseSteps, sources: &[usize]) -> Vec<f64> {
+    crease_distance_within(steps, sources, f64::INFINITY)
+}
+
+/// Distance (#F) from the nearest of `sources` (faces) along `steps` for the faces nearer than
+/// `limit`; infinite for the rest. A band around borders needs no more, and finding it so
+/// leaves the rest of the surface unsearched.
+pub fn crease_distance_within(steps: &CreaseSteps, sources: &[usize], limit: f64) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; steps.offsets.len() - 1];
     let mut heap = BinaryHeap::new();
     for &f in sources {
@@ -41,6 +48,9 @@ pub fn crease_distance(steps: &CreaseSteps, sources: &[usize]) -> Vec<f64> {
         heap.push(Reverse((Ordered(0.0), f)));
     }
     while let Some(Reverse((Ordered(d), f))) = heap.pop() {
+        if d >= limit {
+            break;
+        }
         if d > dist[f] {
             continue;
         }
@@ -52,6 +62,7 @@ pub fn crease_distance(steps: &CreaseSteps, sources: &[usize]) -> Vec<f64> {
             }
         }
     }
+    dist.iter_mut().filter(|d| **d >= limit).for_each(|d| *d = f64::INFINITY);
     dist
 }
 

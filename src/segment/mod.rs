@@ -28,7 +28,7 @@ pub use argmax::argmax;
 pub use border_band::outside_border_band;
 pub use changes_near_seeds::changes_near_seeds;
 pub use cleanup::merge_seedless_regions;
-pub use crease_distance::{crease_distance, CreaseSteps};
+pub use crease_distance::{crease_distance, crease_distance_within, CreaseSteps};
 pub use error::SegmentError;
 pub use face_parts::{face_parts, file_parts};
 pub use face_graph::{face_graph, FaceEdge, FaceGraph, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};

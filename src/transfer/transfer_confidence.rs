@@ -1,4 +1,4 @@
-use crate::segment::{crease_distance, CreaseSteps, FaceGraph};
+use crate::segment::{crease_distance_within, CreaseSteps, FaceGraph};
 use nalgebra::DMatrix;
 
 /// #F confidence in [0, 1] of `labels` (#F) given carried label probabilities `p` (#F×K): the
@@ -20,8 +20,9 @@ pub fn transfer_confidence(graph: &FaceGraph, surface: &CreaseSteps, areas: &[f6
     let lens = |f: usize| lenses.get(f).copied().unwrap_or(false);
     let across = |f: usize, g: usize| labels[g] != labels[f] && lens(g) == lens(f);
     let border: Vec<usize> = (0..labels.len()).filter(|&f| graph.neighbours[f].iter().any(|&(g, _)| across(f, g as usize))).collect();
-    let distance = crease_distance(surface, &border);
     let width = BORDER_BAND * areas.iter().sum::<f64>().sqrt();
+    // Confidence is at most 1, so only faces nearer than `width` to a border are lowered.
+    let distance = crease_distance_within(surface, &border, width);
     (0..c.len()).map(|f| c[f].min(distance[f] / width)).collect()
 }
 

@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, face_graph, label_part_fragments, label_unreached, CreaseSteps, PieceStructure, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, crease_distance_within, face_graph, label_regions, label_part_fragments, label_unreached, CreaseSteps, PieceStructure, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -132,6 +132,29 @@ fn crease_distances_are_shortest_paths() {
     }
     assert!(sources.iter().all(|&s| d[s] == 0.0));
     assert!(d.iter().filter(|x| x.is_finite()).count() > graph.neighbours.len() / 2);
+    // Within a limit: the same distances below it, infinite at and beyond it.
+    let mut sorted: Vec<f64> = d.iter().copied().filter(|x| x.is_finite()).collect();
+    sorted.sort_by(f64::total_cmp);
+    let limit = sorted[sorted.len() / 3];
+    let near = crease_distance_within(&CreaseSteps::new(&graph, detour), &sources, limit);
+    assert!(d.iter().zip(&near).all(|(&a, &b)| if a < limit { a == b } else { b == f64::INFINITY }));
+    assert!(near.iter().filter(|x| x.is_finite()).count() >= sorted.len() / 3);
+}
+
+#[test]
+fn regions_of_equal_label_are_numbered_in_the_order_of_their_first_face() {
+    // Face 0 meets face 2 only through face 5, and face 1 meets face 4 through 3 where 4's
+    // label differs: three regions, {0, 2, 5}, {1, 3}, {4}.
+    let links = [(0, 5), (2, 5), (1, 3), (3, 4), (4, 5)];
+    let mut neighbours = vec![Vec::new(); 6];
+    for &(f, g) in &links {
+        neighbours[f].push((g as u32, 1.0));
+        neighbours[g].push((f as u32, 1.0));
+    }
+    let graph = FaceGraph { neighbours, edges: Vec::new(), centroids: vec![[0.0; 3]; 6] };
+    assert_eq!(label_regions(&graph, &[7, 1, 7, 1, 2, 7]), (vec![0, 1, 0, 1, 2, 0], 3));
+    assert_eq!(label_regions(&graph, &[3; 6]), (vec![0; 6], 1));
+    assert_eq!(label_regions(&graph, &[0, 1, 2, 3, 4, 5]), ((0..6).collect(), 6));
 }
 
 #[test]
