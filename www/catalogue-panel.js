@@ -86,11 +86,20 @@ export async function labelAll() {
   if (!templates) return;
   const names = [...templates[0].labels];
   let labelled = 0, failed = 0;
+  // Frames labelled at once each report their own stage: the bar shows them all, and the text
+  // the latest to report.
+  const inFlight = new Map();
+  const progress = (i, stage, fraction) => {
+    if (stage === null) inFlight.delete(i); else inFlight.set(i, fraction);
+    const share = (labelled + failed + [...inFlight.values()].reduce((a, b) => a + b, 0)) / order.length;
+    if (stage !== null) setProgress(`${frames[i].name}: ${stage} (${labelled + failed} of ${order.length} done)`, share);
+  };
   $('#cancel').hidden = false;
   state.labelling = catalogue.labelAll(frames, order, templates, {
-    progress: (i, stage, fraction) => setProgress(`${frames[i].name} (${order.indexOf(i) + 1} of ${order.length}): ${stage}`, fraction),
+    progress,
     labelled: async (i, data) => {
       labelled += 1;
+      progress(i, null);
       const carried = [...data.seedFaces].map((f, k) => [f, data.seedLabels[k]]);
       await store.save(data.key, { labels: names, seeds: [], carried, transferred: [...data.labels], result: [...data.labels], uncertain: [...data.uncertainFaces] });
       updateFrame(i, { status: 'labelled', uncertain: data.uncertain, key: data.key });
@@ -98,6 +107,7 @@ export async function labelAll() {
     },
     failed: (i, message) => {
       failed += 1;
+      progress(i, null);
       updateFrame(i, { status: 'failed', message });
     },
     done: () => {

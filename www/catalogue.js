@@ -1,5 +1,5 @@
-// A catalogue: many frames opened at once, labelled one after another from the template library
-// by a worker of its own (it holds one frame and the templates at a time, never every frame's
+// A catalogue: many frames opened at once, labelled two at a time from the template library by
+// workers of their own (each holds one frame and the templates at a time, never every frame's
 // spectrum), reviewed one by one and exported as one zip. The list and each frame's files are
 // kept in IndexedDB; each frame's labels live under its fingerprint, as a single frame's do.
 import * as store from './store.js';
@@ -71,49 +71,79 @@ export function render(ul, frames, current, onSelect) {
   }));
 }
 
+/** Frames labelled at once, each in a worker of its own: two nearly halve a catalogue's time on
+ *  two cores or more (docs/transfer.md, 2026-12-20), and hold two frames' spectra at most. */
+const LANES = 2;
+
 /**
- * Labels `frames[i]` for each index of `order` from `templates`, in a worker of its own.
+ * Labels `frames[i]` for each index of `order` from `templates`, in up to `LANES` workers
+ * (fewer on a one-core machine), each taking the next frame when it is done with one.
  * `hooks`: progress(frame index, stage, fraction), labelled(frame index, result), failed(frame
- * index, message), done(). A worker that dies is replaced and the frame tried once more; a frame
- * that kills it twice (too large for this browser) fails and the others go on. `faults` (for
- * tests): frame name → how many times its worker is made to run out of memory first.
+ * index, message), done() once every frame is labelled or failed. A worker that dies is
+ * replaced and its frame tried once more; a frame that kills it twice (too large for this
+ * browser) fails and the others go on. `faults` (for tests): frame name → how many times its
+ * worker is made to run out of memory first.
  * Returns {cancel()}.
  */
 export function labelAll(frames, order, templates, hooks, faults = {}) {
   const exhaust = new Map(Object.entries(faults));
-  let worker = null;
-  let position = 0;
-  let retried = false;
-  let cancelled = false;
   const classes = templates[0].labels.length;
-  const next = () => {
-    if (cancelled) return;
-    if (position >= order.length) { worker?.terminate(); hooks.done(); return; }
-    const i = order[position];
-    const name = frames[i].name;
-    if (exhaust.get(name) > 0) { exhaust.set(name, exhaust.get(name) - 1); worker.postMessage({ type: 'exhaust-memory' }); return; }
-    worker.postMessage({ type: 'label-frame', index: i, source: { type: 'open', names: frames[i].names, contents: frames[i].contents } });
-  };
-  const advance = () => { position += 1; retried = false; next(); };
-  const died = (message) => {
-    worker?.terminate();
-    if (cancelled) return;
-    if (retried) { hooks.failed(order[position], `too large for this browser (${message})`); position += 1; retried = false; } else retried = true;
-    if (position >= order.length) { hooks.done(); return; }
-    start();
-  };
-  function start() {
-    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-    worker.onmessage = ({ data }) => {
-      if (data.type === 'progress') hooks.progress(order[position], data.stage, data.fraction);
-      else if (data.type === 'frame-labelled') Promise.resolve(hooks.labelled(data.index, data)).finally(advance);
-      else if (data.type === 'error' && data.fatal) died(data.message);
-      else if (data.type === 'error') { hooks.failed(order[position], data.message); advance(); }
+  const workers = new Set();
+  let taken = 0;
+  let running = 0;
+  let cancelled = false;
+  const lanes = Math.max(1, Math.min(LANES, order.length, navigator.hardwareConcurrency || 1));
+
+  /** One worker's loop: a frame, then the next not yet taken, until none is left. */
+  function lane() {
+    let worker = null;
+    let frame;
+    let retried = false;
+    running += 1;
+    const send = () => {
+      const { name, names, contents } = frames[frame];
+      if (exhaust.get(name) > 0) { exhaust.set(name, exhaust.get(name) - 1); worker.postMessage({ type: 'exhaust-memory' }); return; }
+      worker.postMessage({ type: 'label-frame', index: frame, source: { type: 'open', names, contents } });
     };
-    worker.onerror = (e) => { e.preventDefault?.(); died(e.message ?? 'the worker stopped'); };
-    worker.postMessage({ type: 'catalogue-templates', templates, classes });
+    const next = () => {
+      if (cancelled) return;
+      retried = false;
+      if (taken >= order.length) { stop(); return; }
+      frame = order[taken++];
+      send();
+    };
+    const stop = () => {
+      worker.terminate();
+      workers.delete(worker);
+      running -= 1;
+      if (running === 0) hooks.done();
+    };
+    const died = (message) => {
+      worker.terminate();
+      workers.delete(worker);
+      if (cancelled) return;
+      start();
+      if (!retried) { retried = true; send(); return; }
+      hooks.failed(frame, `too large for this browser (${message})`);
+      next();
+    };
+    const start = () => {
+      worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+      workers.add(worker);
+      worker.onmessage = ({ data }) => {
+        if (data.type === 'progress') hooks.progress(frame, data.stage, data.fraction);
+        else if (data.type === 'frame-labelled') Promise.resolve(hooks.labelled(data.index, data)).finally(next);
+        else if (data.type === 'error' && data.fatal) died(data.message);
+        else if (data.type === 'error') { hooks.failed(frame, data.message); next(); }
+      };
+      worker.onerror = (e) => { e.preventDefault?.(); died(e.message ?? 'the worker stopped'); };
+      worker.postMessage({ type: 'catalogue-templates', templates, classes });
+    };
+    start();
     next();
   }
-  if (order.length === 0) hooks.done(); else start();
-  return { cancel() { cancelled = true; worker?.terminate(); } };
+
+  if (order.length === 0) hooks.done();
+  else for (let k = 0; k < lanes; k += 1) lane();
+  return { cancel() { cancelled = true; workers.forEach((w) => w.terminate()); } };
 }
