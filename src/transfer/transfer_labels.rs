@@ -235,20 +235,21 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
-/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
-/// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
-/// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
-/// width between frames.
+/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. Where
+/// the template has lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each target face
+/// looks among the template's faces of its own kind: a lens sits inside its rim, and rims
+/// differ in width between frames; a target without lenses (a frame in one piece, open rims)
+/// takes no lens's label (docs/transfer.md, 2026-12-20).
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), target_lenses);
-    let split = kind_s.contains(&true) && kind_t.contains(&true);
+    let split = kind_s.contains(&true);
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
-    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
+    let faces = [of_kind(false), if split { of_kind(true) } else { Vec::new() }];
     let trees = faces.each_ref().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
-        let k = (split && kind_t[f]) as usize;
+        let k = (split && kind_t.get(f).copied().unwrap_or(false)) as usize;
         p[(f, t.labels[faces[k][trees[k].nearest(sim.apply(c))]] as usize)] = 1.0;
     }
     p

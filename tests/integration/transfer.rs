@@ -306,6 +306,25 @@ fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
     assert!((0..truth.len()).filter(|&f| truth[f] == lens).all(|f| got.labels[f] == front), "every lens face is front");
 }
 
+#[test]
+fn a_real_template_gives_no_lens_to_a_frame_in_one_piece_without_lenses() {
+    // PSB 42 is one piece with open rims: copied rigidly, the rims lay nearest the plastic
+    // sunglasses' lenses and were carried as lens (0.497 of the surface right).
+    let (a, la) = plastic_sunglasses();
+    let (c, truth) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let lens = 2;
+    assert!(!got.labels.contains(&lens), "no face of a frame without lenses is carried as lens");
+    // Real temple (0) against PSB temple (1), anything else against PSB front (0).
+    let (mut right, mut total) = (0.0, 0.0);
+    for f in 0..truth.len() {
+        total += c.areas[f];
+        right += if (got.labels[f] == 0) == (truth[f] == 1) { c.areas[f] } else { 0.0 };
+    }
+    eprintln!("plastic sunglasses → 42: {:.4}", right / total);
+    assert!(right / total >= 0.9, "plastic sunglasses → 42: {:.4}", right / total);
+}
+
 /// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
 /// its `truth`: real temple (0) against PSB temple (1); front, lens and nose pad against PSB
 /// front (0).
