@@ -4,10 +4,10 @@ use nalgebra::DMatrix;
 
 /// A label is on a piece when it holds at least this share of it (a stray face at a border
 /// holds far less) ...
-const PRESENT: f64 = 0.01;
+pub(super) const PRESENT: f64 = 0.01;
 /// ... and a small part of it up to this share: a bridge drawn on a one-piece front holds
 /// 2–8 % of it; a PSB frame's front and temples, one piece, hold 0.3–0.7 each.
-const SMALL_PART: f64 = 0.25;
+pub(super) const SMALL_PART: f64 = 0.25;
 
 /// K×K, K = `classes`: entry (a, b) is true when the template (`s`, #F welded-face `labels`)
 /// draws b as a small part of a connected piece that is otherwise mostly a (lenses aside, which

@@ -1,4 +1,4 @@
-use super::{align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -93,6 +93,13 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
             clear = Some(whole_target_pieces(templates, classes, target, &lenses, &mut p));
+            let temples = temple_labels(templates, classes, &arm_labels);
+            let mut only_whole = vec![true; classes];
+            for t in templates {
+                only_whole.iter_mut().zip(whole_piece_labels(t.segmenter, t.labels, classes)).for_each(|(a, b)| *a &= b);
+            }
+            temples.iter().for_each(|&l| only_whole[l as usize] = false);
+            clear_whole_piece_labels(target, &lenses, &only_whole, &mut p);
         }
     }
     let carry = start.elapsed().as_secs_f64();
@@ -180,7 +187,7 @@ fn one_region_everywhere(templates: &[Template], classes: usize) -> Vec<bool> {
 /// A frame is one piece for the spectrum when its largest connected piece holds this share of
 /// its area: the shared real frames' largest pieces hold 0.27–0.58 (docs/transfer.md, "Frames
 /// in many pieces"), every PSB and generated frame 1.
-const ONE_PIECE_SHARE: f64 = 0.9;
+pub(super) const ONE_PIECE_SHARE: f64 = 0.9;
 
 impl TransferRule {
     /// The rule `Auto` stands for on these meshes; any other rule is itself. Frames in one
@@ -235,21 +242,26 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
-/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. Where
-/// the template has lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each target face
-/// looks among the template's faces of its own kind: a lens sits inside its rim, and rims
-/// differ in width between frames; a target without lenses (a frame in one piece, open rims)
-/// takes no lens's label (docs/transfer.md, 2026-12-20).
+/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
+/// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
+/// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
+/// width between frames. A target without lenses (a frame in one piece, open rims) looks among
+/// the template's faces but those of a lens's own label on lenses its file draws see-through
+/// (`lens_labels`; docs/transfer.md, 2026-12-20).
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), target_lenses);
-    let split = kind_s.contains(&true);
-    let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| !split || kind_s[f] == k).collect() };
-    let faces = [of_kind(false), if split { of_kind(true) } else { Vec::new() }];
+    let split = kind_s.contains(&true) && kind_t.contains(&true);
+    let lens_label = see_through_lens_labels(t.segmenter, t.labels, &kind_s, classes);
+    let candidate = |f: usize, k: bool| if split { kind_s[f] == k } else { !lens_label[t.labels[f] as usize] };
+    let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| candidate(f, k)).collect() };
+    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
+    // A template held wholly by lens labels leaves nothing else to look among.
+    let faces = if faces[0].is_empty() { [(0..centroids.len()).collect(), Vec::new()] } else { faces };
     let trees = faces.each_ref().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
-        let k = (split && kind_t.get(f).copied().unwrap_or(false)) as usize;
+        let k = (split && kind_t[f]) as usize;
         p[(f, t.labels[faces[k][trees[k].nearest(sim.apply(c))]] as usize)] = 1.0;
     }
     p

@@ -307,22 +307,22 @@ fn a_psb_template_gives_a_real_frames_lenses_to_the_front() {
 }
 
 #[test]
-fn a_real_template_gives_no_lens_to_a_frame_in_one_piece_without_lenses() {
-    // PSB 42 is one piece with open rims: copied rigidly, the rims lay nearest the plastic
-    // sunglasses' lenses and were carried as lens (0.497 of the surface right).
-    let (a, la) = plastic_sunglasses();
+fn a_real_template_gives_no_lens_or_nose_pad_to_a_frame_in_one_piece() {
+    // PSB 42 is one piece with open rims and no pads of its own. Copied rigidly, its rims lay
+    // nearest the templates' lenses and were carried as lens (plastic sunglasses: 0.497 of the
+    // surface right), and a patch behind its bridge nearest the eyeglasses' nose pads was
+    // carried as nose pad (0.719 once no lens was).
     let (c, truth) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
-    let lens = 2;
-    assert!(!got.labels.contains(&lens), "no face of a frame without lenses is carried as lens");
-    // Real temple (0) against PSB temple (1), anything else against PSB front (0).
-    let (mut right, mut total) = (0.0, 0.0);
-    for f in 0..truth.len() {
-        total += c.areas[f];
-        right += if (got.labels[f] == 0) == (truth[f] == 1) { c.areas[f] } else { 0.0 };
+    let (lens, pad) = (2, 3);
+    for (name, (a, la)) in [("plastic sunglasses", plastic_sunglasses()), ("eyeglasses", eyeglasses())] {
+        let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+        assert!(!got.labels.contains(&lens) && !got.labels.contains(&pad), "{name} → 42: a lens or nose pad carried");
+        // Real temple (0) against PSB temple (1), anything else against PSB front (0).
+        let right: f64 = (0..truth.len()).filter(|&f| (got.labels[f] == 0) == (truth[f] == 1)).map(|f| c.areas[f]).sum();
+        let accuracy = right / c.areas.iter().sum::<f64>();
+        eprintln!("{name} → 42: {accuracy:.4}");
+        assert!(accuracy >= 0.9, "{name} → 42: {accuracy:.4}");
     }
-    eprintln!("plastic sunglasses → 42: {:.4}", right / total);
-    assert!(right / total >= 0.9, "plastic sunglasses → 42: {:.4}", right / total);
 }
 
 /// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
