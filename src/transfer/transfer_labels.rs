@@ -88,18 +88,13 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         let arm_labels: Vec<u32> = arms.iter().map(|a| a.label).collect();
         whole_lenses(target, &lenses, &arm_labels, &mut p);
         if rigid {
-            arm_pieces(target, &lenses, &temple_labels(templates, classes, &arm_labels), &mut p);
+            let temples = temple_labels(templates, classes, &arm_labels);
+            arm_pieces(target, &lenses, &temples, &mut p);
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());
             clear = Some(whole_target_pieces(templates, classes, target, &lenses, &mut p));
-            let temples = temple_labels(templates, classes, &arm_labels);
-            let mut only_whole = vec![true; classes];
-            for t in templates {
-                only_whole.iter_mut().zip(whole_piece_labels(t.segmenter, t.labels, classes)).for_each(|(a, b)| *a &= b);
-            }
-            temples.iter().for_each(|&l| only_whole[l as usize] = false);
-            clear_whole_piece_labels(target, &lenses, &only_whole, &mut p);
+            clear_whole_piece_labels(target, &lenses, &only_whole_pieces(templates, classes, &temples), &mut p);
         }
     }
     let carry = start.elapsed().as_secs_f64();
@@ -161,6 +156,17 @@ fn temple_labels(templates: &[Template], classes: usize, arms: &[u32]) -> Vec<u3
     labels.sort_unstable();
     labels.dedup();
     labels
+}
+
+/// K flags: the labels every template that holds them draws only as whole pieces
+/// (`whole_piece_labels`), the temples (`temples`) aside: their arms are placed by `place_arms`.
+fn only_whole_pieces(templates: &[Template], classes: usize, temples: &[u32]) -> Vec<bool> {
+    let mut only = vec![true; classes];
+    for t in templates {
+        only.iter_mut().zip(whole_piece_labels(t.segmenter, t.labels, classes)).for_each(|(a, b)| *a &= b);
+    }
+    temples.iter().for_each(|&l| only[l as usize] = false);
+    only
 }
 
 /// `p` (#F×K) with the rows of the faces `drop` marks (#F, or empty for none) zeroed: no label
