@@ -14,14 +14,7 @@ pub(super) const SMALL_PART: f64 = 0.25;
 /// many files weld to their rims): (rim, bridge) on a one-piece front. Making such a piece
 /// whole would wipe the small part out.
 pub fn small_parts_of_pieces(s: &Segmenter, labels: &[u32], classes: usize) -> DMatrix<bool> {
-    let mesh = &s.mesh;
-    let lens = lens_faces(mesh);
-    let mut held = DMatrix::<f64>::zeros(mesh.topology.components, classes);
-    for (f, piece) in mesh.face_pieces().into_iter().enumerate() {
-        if !lens[f] && (labels[f] as usize) < classes {
-            held[(piece, labels[f] as usize)] += s.areas[f];
-        }
-    }
+    let held = piece_label_areas(s, &lens_faces(&s.mesh), labels, classes);
     let mut small = DMatrix::from_element(classes, classes, false);
     for piece in held.row_iter() {
         let total = piece.sum();
@@ -32,4 +25,16 @@ pub fn small_parts_of_pieces(s: &Segmenter, labels: &[u32], classes: usize) -> D
         }
     }
     small
+}
+
+/// #P×K: the area each label (`labels`, #F, below `classes`) holds on each piece of `s`,
+/// lenses (`lens`, #F) aside.
+pub(super) fn piece_label_areas(s: &Segmenter, lens: &[bool], labels: &[u32], classes: usize) -> DMatrix<f64> {
+    let mut held = DMatrix::<f64>::zeros(s.mesh.topology.components, classes);
+    for (f, piece) in s.mesh.face_pieces().into_iter().enumerate() {
+        if !lens[f] && (labels[f] as usize) < classes {
+            held[(piece, labels[f] as usize)] += s.areas[f];
+        }
+    }
+    held
 }

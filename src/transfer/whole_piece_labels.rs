@@ -1,4 +1,4 @@
-use super::small_parts_of_pieces::{PRESENT, SMALL_PART};
+use super::small_parts_of_pieces::{piece_label_areas, PRESENT, SMALL_PART};
 use super::transfer_labels::ONE_PIECE_SHARE;
 use crate::mesh::lens_faces;
 use crate::segment::Segmenter;
@@ -10,7 +10,7 @@ use nalgebra::DMatrix;
 /// against another template's.
 pub fn whole_piece_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
     let lens = lens_faces(&s.mesh);
-    let held = piece_label_areas(s.mesh.face_pieces(), &s.areas, &lens, labels, s.mesh.topology.components, classes);
+    let held = piece_label_areas(s, &lens, labels, classes);
     (0..classes)
         .map(|l| {
             let shares = held.row_iter().filter(|h| h.sum() > 0.0).map(|h| h[l] / h.sum());
@@ -43,15 +43,4 @@ pub fn clear_whole_piece_labels(target: &Segmenter, lenses: &[bool], only_whole:
             p[(f, l)] = 0.0;
         }
     }
-}
-
-/// #P×K: the area each label holds on each piece, lenses aside.
-fn piece_label_areas(pieces: Vec<usize>, areas: &[f64], lens: &[bool], labels: &[u32], count: usize, classes: usize) -> DMatrix<f64> {
-    let mut held = DMatrix::<f64>::zeros(count, classes);
-    for (f, piece) in pieces.into_iter().enumerate() {
-        if !lens[f] && (labels[f] as usize) < classes {
-            held[(piece, labels[f] as usize)] += areas[f];
-        }
-    }
-    held
 }
