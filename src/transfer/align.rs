@@ -1,6 +1,7 @@
 //! Rigid alignment with scale: normalise, try every principal-axis frame (signs and axis orders,
-//! mirrors included), refine each with point-to-plane ICP, keep the one that leaves the least
-//! distance both ways (target to template and back).
+//! mirrors included) that brings plane of symmetry onto plane of symmetry, refine each with
+//! point-to-plane ICP on the nearest samples, keep the one that leaves the least distance both
+//! ways (target to template and back).
 
 use crate::mesh::trimesh::{cross, norm, sub};
 use crate::mesh::TriMesh;
@@ -33,6 +34,14 @@ const ICP_ITERATIONS: usize = 30;
 const COARSE_ITERATIONS: usize = 8;
 /// Coarse candidates refined in full: near-symmetric frames leave several close contenders.
 const FINALISTS: usize = 6;
+/// The fit follows, and is ranked by, the nearest this share of each frame's samples: the rest
+/// may lie where the other frame has nothing (a temple turned another way on its hinge, a
+/// frame in one piece against a template's nose pads), and would pull the fronts apart.
+const KEPT: f64 = 0.7;
+/// A frame mirrors itself across a principal plane when its samples and their mirror images lie
+/// this near (relative to its RMS radius): the shared frames' planes of symmetry 0.020–0.030, any
+/// other plane 0.055 or more.
+const MIRROR_FIT: f64 = 0.05;
 
 /// Samples spread by area, not by face count: real frames put half their faces into tiny
 /// screws and hinges, which would otherwise decide the axes and the fit.
@@ -85,13 +94,20 @@ pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Simi
     let (c_dst, r_dst, axes_dst) = frame(&dst.points);
     let scale = r_dst / r_src;
     let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
+    // Bilateral symmetry is the one thing every frame's pose keeps: where both frames show it,
+    // only frames that bring one plane of symmetry onto the other are tried.
+    let mirrors = (mirror_axis(&src, c_src, r_src, &axes_src), mirror_axis(&dst, c_dst, r_dst, &axes_dst));
+    let keeps_symmetry = |perm: &[usize; 3]| match mirrors {
+        (Some(a), Some(b)) => perm[a] == b,
+        _ => true,
+    };
     // Every candidate gets a quick, coarse refinement; only the winner a full one.
     let coarse = Samples {
         points: src.points.iter().step_by(4).copied().collect(),
         normals: src.normals.iter().step_by(4).copied().collect(),
     };
     let mut candidates: Vec<(Similarity, f64)> = Vec::new();
-    for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]] {
+    for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]].into_iter().filter(keeps_symmetry) {
         for signs in 0..8 {
             let s = Matrix3::from_diagonal(&Vector3::from(std::array::from_fn::<f64, 3, _>(|k| if signs >> k & 1 == 1 { -1.0 } else { 1.0 })));
             let p = Matrix3::from_columns(&perm.map(|i| axes_dst.column(i).into_owned()));
@@ -103,19 +119,31 @@ pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Simi
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
     // The finalists are ranked both ways: a target may lie snugly on a part of the template
     // (a thin frame turned sideways along another's front) while leaving the rest of it bare.
-    let (sim, residual, _) = candidates
+    let (sim, _, _) = candidates
         .iter()
         .take(FINALISTS)
         .map(|&(start, _)| icp(start, &src, &dst, &tree, ICP_ITERATIONS))
-        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, &src, &dst))))
+        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, &src, &dst, KEPT))))
         .min_by(|a, b| a.2.total_cmp(&b.2))
-        .expect("48 candidates were tried");
-    (sim, residual / r_dst)
+        .expect("at least 16 candidates were tried");
+    // The residual over every sample: how far carried seeds must keep from borders.
+    (sim, plane_residual(&sim, &src, &dst, &tree) / r_dst)
+}
+
+/// RMS point-to-plane distance from the samples `src` moved by `sim` to the nearest of `dst`
+/// (`tree` over them).
+fn plane_residual(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIndex) -> f64 {
+    let sum: f64 = src.points.iter().map(|p| {
+        let x = sim.rotation * p * sim.scale + sim.translation;
+        let q = tree.nearest([x.x, x.y, x.z]);
+        (x - dst.points[q]).dot(&dst.normals[q]).powi(2)
+    }).sum();
+    (sum / src.points.len().max(1) as f64).sqrt()
 }
 
 /// How far apart `target` moved by `sim` and `template` lie: the RMS of the distances from
-/// each one's samples (at most `most`) to the nearest of the other's, relative to the
-/// template's size.
+/// each one's samples (at most `most`) to the nearest of the other's (the template's nearest
+/// `KEPT`), relative to the template's size.
 pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most: usize) -> f64 {
     let (src, dst) = (samples(target, most), samples(template, most));
     let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
@@ -123,30 +151,40 @@ pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most
         let x = sim.rotation * p * sim.scale + sim.translation;
         (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
     }).sum::<f64>() / src.points.len().max(1) as f64;
-    let back = back_distance(sim, &src, &dst);
+    let back = back_distance(sim, &src, &dst, KEPT);
     (there + back * back).sqrt() / frame(&dst.points).1
 }
 
-/// RMS distance from the template's samples `dst` to the nearest of the target's `src` moved
-/// by `sim`.
-fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples) -> f64 {
+/// RMS distance from the nearest share `keep` of the template's samples `dst` to the nearest of
+/// the target's `src` moved by `sim`.
+fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples, keep: f64) -> f64 {
     let moved: Vec<[f64; 3]> = src.points.iter().map(|p| sim.apply([p.x, p.y, p.z])).collect();
     let tree = PointIndex::new(&moved);
-    let sum: f64 = dst.points.iter().map(|q| (Vector3::from(moved[tree.nearest([q.x, q.y, q.z])]) - q).norm_squared()).sum();
-    (sum / dst.points.len().max(1) as f64).sqrt()
+    let d: Vec<f64> = dst.points.iter().map(|q| (Vector3::from(moved[tree.nearest([q.x, q.y, q.z])]) - q).norm_squared()).collect();
+    let limit = quantile(d.clone(), keep);
+    let kept: Vec<f64> = d.into_iter().filter(|&x| x <= limit).collect();
+    (kept.iter().sum::<f64>() / kept.len().max(1) as f64).sqrt()
 }
 
-/// Point-to-plane ICP from `start`; returns the refined transform and its RMS residual.
+/// Point-to-plane ICP from `start`, each step on the nearest share `KEPT` of the samples `src`;
+/// returns the refined transform and the RMS residual over those.
 fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, iterations: usize) -> (Similarity, f64) {
     let mut sim = start;
     let mut residual = f64::INFINITY;
     for _ in 0..iterations {
         let mut ata = Matrix6::<f64>::zeros();
         let mut atb = Vector6::<f64>::zeros();
-        let mut sum = 0.0;
-        for p in &src.points {
+        let pairs: Vec<(Vector3<f64>, usize, f64)> = src.points.iter().map(|p| {
             let x = sim.rotation * p * sim.scale + sim.translation;
             let nearest = tree.nearest([x.x, x.y, x.z]);
+            (x, nearest, (x - dst.points[nearest]).norm_squared())
+        }).collect();
+        let limit = quantile(pairs.iter().map(|t| t.2).collect(), KEPT);
+        let mut sum = 0.0;
+        let mut kept = 0usize;
+        for &(x, nearest, d2) in &pairs {
+            if d2 > limit { continue; }
+            kept += 1;
             let (q, n) = (dst.points[nearest], dst.normals[nearest]);
             let r = (x - q).dot(&n);
             sum += r * r;
@@ -154,7 +192,7 @@ fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, itera
             ata += row * row.transpose();
             atb -= row * r;
         }
-        residual = (sum / src.points.len().max(1) as f64).sqrt();
+        residual = (sum / kept.max(1) as f64).sqrt();
         let Some(step) = (ata + Matrix6::identity() * 1e-12).cholesky().map(|c| c.solve(&atb)) else { break };
         let (w, t) = (Vector3::new(step[0], step[1], step[2]), Vector3::new(step[3], step[4], step[5]));
         let delta = small_rotation(w);
@@ -166,6 +204,15 @@ fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, itera
     (sim, residual)
 }
 
+/// The value below which a share `keep` of `values` lie (all of them at 1).
+fn quantile(mut values: Vec<f64>, keep: f64) -> f64 {
+    if keep >= 1.0 || values.is_empty() {
+        return f64::INFINITY;
+    }
+    let k = ((values.len() as f64 * keep) as usize).min(values.len() - 1);
+    *values.select_nth_unstable_by(k, |a, b| a.total_cmp(b)).1
+}
+
 /// The rotation by the small angle vector w, orthonormalised.
 fn small_rotation(w: Vector3<f64>) -> Matrix3<f64> {
     let angle = w.norm();
@@ -173,4 +220,39 @@ fn small_rotation(w: Vector3<f64>) -> Matrix3<f64> {
         return Matrix3::identity();
     }
     nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(w), angle).into_inner()
+}
+
+/// The principal axis (of `axes`, columns) across which the samples mirror themselves (their
+/// centroid `c`, RMS radius `r`), if one does within `MIRROR_FIT`: the plane through `c` across
+/// each axis, refined by ICP, the nearest kept if it is still that axis's.
+fn mirror_axis(s: &Samples, c: Vector3<f64>, r: f64, axes: &Matrix3<f64>) -> Option<usize> {
+    let tree = PointIndex::new(&s.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
+    let coarse = Samples { points: s.points.iter().step_by(2).copied().collect(), normals: s.normals.iter().step_by(2).copied().collect() };
+    let fits: Vec<(f64, usize)> = (0..3)
+        .map(|k| {
+            let a = axes.column(k).into_owned();
+            let rotation = Matrix3::identity() - a * a.transpose() * 2.0;
+            let (sim, _) = icp(Similarity { scale: 1.0, rotation, translation: c - rotation * c }, &coarse, s, &tree, ICP_ITERATIONS);
+            (there_distance(&sim, &coarse, s, &tree).hypot(back_distance(&sim, &coarse, s, KEPT)) / r, nearest_axis(&sim.rotation, axes))
+        })
+        .collect();
+    let best = (0..3).min_by(|&a, &b| fits[a].0.total_cmp(&fits[b].0))?;
+    (fits[best].0 < MIRROR_FIT && fits[best].1 == best).then_some(best)
+}
+
+/// RMS distance from the samples `src` moved by `sim` to the nearest of `dst` (`tree` over them).
+fn there_distance(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIndex) -> f64 {
+    let sum: f64 = src.points.iter().map(|p| {
+        let x = sim.rotation * p * sim.scale + sim.translation;
+        (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
+    }).sum();
+    (sum / src.points.len().max(1) as f64).sqrt()
+}
+
+/// The column of `axes` nearest the direction a reflection `rotation` reverses.
+fn nearest_axis(rotation: &Matrix3<f64>, axes: &Matrix3<f64>) -> usize {
+    let e = SymmetricEigen::new((Matrix3::identity() * 2.0 - rotation - rotation.transpose()) * 0.25);
+    let reversed = (0..3).max_by(|&a, &b| e.eigenvalues[a].total_cmp(&e.eigenvalues[b])).unwrap_or(0);
+    let n = e.eigenvectors.column(reversed).into_owned();
+    (0..3).max_by(|&a, &b| axes.column(a).dot(&n).abs().total_cmp(&axes.column(b).dot(&n).abs())).unwrap_or(0)
 }

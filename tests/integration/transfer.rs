@@ -325,6 +325,23 @@ fn a_real_template_gives_no_lens_or_nose_pad_to_a_frame_in_one_piece() {
     }
 }
 
+#[test]
+fn a_real_template_fits_a_frame_in_one_piece_whose_temples_open_otherwise() {
+    // Fitted on all of both frames, sport-b307 was turned a quarter turn onto PSB 49 (its left
+    // half carried as temple, its right as front: 0.500) and laid its temples across 43's front
+    // (0.546); the fit now follows the nearest seven tenths of each frame and brings plane of
+    // symmetry onto plane of symmetry.
+    let sport = sport_b307();
+    for (id, lab) in [(49, shared!("psb-glasses/semantic/49.lab")), (43, shared!("psb-glasses/semantic/43.lab"))] {
+        let (c, truth) = psb_semantic(id, lab);
+        let got = transfer_labels(&[Template { segmenter: &sport.0, labels: &sport.1 }], 5, &c, TransferRule::Auto).unwrap();
+        let right: f64 = (0..truth.len()).filter(|&f| (got.labels[f] == 0) == (truth[f] == 1) && got.labels[f] <= 1).map(|f| c.areas[f]).sum();
+        let accuracy = right / c.areas.iter().sum::<f64>();
+        eprintln!("sport-b307 → {id}: {accuracy:.4}");
+        assert!(accuracy >= 0.9, "sport-b307 → {id}: {accuracy:.4}");
+    }
+}
+
 /// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
 /// its `truth`: real temple (0) against PSB temple (1); front, lens and nose pad against PSB
 /// front (0).
