@@ -6,6 +6,7 @@
 use crate::mesh::trimesh::{cross, norm, sub};
 use crate::mesh::TriMesh;
 use crate::mesh::PointIndex;
+use super::mirror_axis::mirror_axis;
 use nalgebra::{Matrix3, Matrix6, SymmetricEigen, Vector3, Vector6};
 
 /// x ↦ scale·R·x + t, R orthogonal (a reflection when det R = −1).
@@ -24,24 +25,20 @@ impl Similarity {
 }
 
 /// Area-weighted face samples of a mesh: centroids and unit normals.
-struct Samples {
-    points: Vec<Vector3<f64>>,
-    normals: Vec<Vector3<f64>>,
+pub(super) struct Samples {
+    pub(super) points: Vec<Vector3<f64>>,
+    pub(super) normals: Vec<Vector3<f64>>,
 }
 
 const MAX_SAMPLES: usize = 4000;
-const ICP_ITERATIONS: usize = 30;
+pub(super) const ICP_ITERATIONS: usize = 30;
 const COARSE_ITERATIONS: usize = 8;
 /// Coarse candidates refined in full: near-symmetric frames leave several close contenders.
 const FINALISTS: usize = 6;
 /// The fit follows, and is ranked by, the nearest this share of each frame's samples: the rest
 /// may lie where the other frame has nothing (a temple turned another way on its hinge, a
 /// frame in one piece against a template's nose pads), and would pull the fronts apart.
-const KEPT: f64 = 0.7;
-/// A frame mirrors itself across a principal plane when its samples and their mirror images lie
-/// this near (relative to its RMS radius): the shared frames' planes of symmetry 0.020–0.030, any
-/// other plane 0.055 or more.
-const MIRROR_FIT: f64 = 0.05;
+pub(super) const KEPT: f64 = 0.7;
 
 /// Samples spread by area, not by face count: real frames put half their faces into tiny
 /// screws and hinges, which would otherwise decide the axes and the fit.
@@ -157,7 +154,7 @@ pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most
 
 /// RMS distance from the nearest share `keep` of the template's samples `dst` to the nearest of
 /// the target's `src` moved by `sim`.
-fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples, keep: f64) -> f64 {
+pub(super) fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples, keep: f64) -> f64 {
     let moved: Vec<[f64; 3]> = src.points.iter().map(|p| sim.apply([p.x, p.y, p.z])).collect();
     let tree = PointIndex::new(&moved);
     let d: Vec<f64> = dst.points.iter().map(|q| (Vector3::from(moved[tree.nearest([q.x, q.y, q.z])]) - q).norm_squared()).collect();
@@ -168,7 +165,7 @@ fn back_distance(sim: &Similarity, src: &Samples, dst: &Samples, keep: f64) -> f
 
 /// Point-to-plane ICP from `start`, each step on the nearest share `KEPT` of the samples `src`;
 /// returns the refined transform and the RMS residual over those.
-fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, iterations: usize) -> (Similarity, f64) {
+pub(super) fn icp(start: Similarity, src: &Samples, dst: &Samples, tree: &PointIndex, iterations: usize) -> (Similarity, f64) {
     let mut sim = start;
     let mut residual = f64::INFINITY;
     for _ in 0..iterations {
@@ -220,39 +217,4 @@ fn small_rotation(w: Vector3<f64>) -> Matrix3<f64> {
         return Matrix3::identity();
     }
     nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(w), angle).into_inner()
-}
-
-/// The principal axis (of `axes`, columns) across which the samples mirror themselves (their
-/// centroid `c`, RMS radius `r`), if one does within `MIRROR_FIT`: the plane through `c` across
-/// each axis, refined by ICP, the nearest kept if it is still that axis's.
-fn mirror_axis(s: &Samples, c: Vector3<f64>, r: f64, axes: &Matrix3<f64>) -> Option<usize> {
-    let tree = PointIndex::new(&s.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
-    let coarse = Samples { points: s.points.iter().step_by(2).copied().collect(), normals: s.normals.iter().step_by(2).copied().collect() };
-    let fits: Vec<(f64, usize)> = (0..3)
-        .map(|k| {
-            let a = axes.column(k).into_owned();
-            let rotation = Matrix3::identity() - a * a.transpose() * 2.0;
-            let (sim, _) = icp(Similarity { scale: 1.0, rotation, translation: c - rotation * c }, &coarse, s, &tree, ICP_ITERATIONS);
-            (there_distance(&sim, &coarse, s, &tree).hypot(back_distance(&sim, &coarse, s, KEPT)) / r, nearest_axis(&sim.rotation, axes))
-        })
-        .collect();
-    let best = (0..3).min_by(|&a, &b| fits[a].0.total_cmp(&fits[b].0))?;
-    (fits[best].0 < MIRROR_FIT && fits[best].1 == best).then_some(best)
-}
-
-/// RMS distance from the samples `src` moved by `sim` to the nearest of `dst` (`tree` over them).
-fn there_distance(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIndex) -> f64 {
-    let sum: f64 = src.points.iter().map(|p| {
-        let x = sim.rotation * p * sim.scale + sim.translation;
-        (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
-    }).sum();
-    (sum / src.points.len().max(1) as f64).sqrt()
-}
-
-/// The column of `axes` nearest the direction a reflection `rotation` reverses.
-fn nearest_axis(rotation: &Matrix3<f64>, axes: &Matrix3<f64>) -> usize {
-    let e = SymmetricEigen::new((Matrix3::identity() * 2.0 - rotation - rotation.transpose()) * 0.25);
-    let reversed = (0..3).max_by(|&a, &b| e.eigenvalues[a].total_cmp(&e.eigenvalues[b])).unwrap_or(0);
-    let n = e.eigenvectors.column(reversed).into_owned();
-    (0..3).max_by(|&a, &b| axes.column(a).dot(&n).abs().total_cmp(&axes.column(b).dot(&n).abs())).unwrap_or(0)
 }

@@ -7,6 +7,7 @@ mod arm_parts;
 mod arm_pieces;
 mod carried_seeds;
 mod carry_seeds;
+mod mirror_axis;
 mod neck_cut;
 mod read_template_set;
 mod neck_parts;
