@@ -144,12 +144,16 @@ fn plane_residual(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIn
 pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most: usize) -> f64 {
     let (src, dst) = (samples(target, most), samples(template, most));
     let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
-    let there: f64 = src.points.iter().map(|p| {
+    there_distance(sim, &src, &dst, &tree).hypot(back_distance(sim, &src, &dst, KEPT)) / frame(&dst.points).1
+}
+
+/// RMS distance from the samples `src` moved by `sim` to the nearest of `dst` (`tree` over them).
+pub(super) fn there_distance(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIndex) -> f64 {
+    let sum: f64 = src.points.iter().map(|p| {
         let x = sim.rotation * p * sim.scale + sim.translation;
         (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
-    }).sum::<f64>() / src.points.len().max(1) as f64;
-    let back = back_distance(sim, &src, &dst, KEPT);
-    (there + back * back).sqrt() / frame(&dst.points).1
+    }).sum();
+    (sum / src.points.len().max(1) as f64).sqrt()
 }
 
 /// RMS distance from the nearest share `keep` of the template's samples `dst` to the nearest of

@@ -1,4 +1,4 @@
-use super::align::{back_distance, icp, Samples, Similarity, ICP_ITERATIONS, KEPT};
+use super::align::{back_distance, icp, there_distance, Samples, Similarity, ICP_ITERATIONS, KEPT};
 use crate::mesh::PointIndex;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
@@ -23,15 +23,6 @@ pub(super) fn mirror_axis(s: &Samples, c: Vector3<f64>, r: f64, axes: &Matrix3<f
         .collect();
     let best = (0..3).min_by(|&a, &b| fits[a].0.total_cmp(&fits[b].0))?;
     (fits[best].0 < MIRROR_FIT && fits[best].1 == best).then_some(best)
-}
-
-/// RMS distance from the samples `src` moved by `sim` to the nearest of `dst` (`tree` over them).
-fn there_distance(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIndex) -> f64 {
-    let sum: f64 = src.points.iter().map(|p| {
-        let x = sim.rotation * p * sim.scale + sim.translation;
-        (dst.points[tree.nearest([x.x, x.y, x.z])] - x).norm_squared()
-    }).sum();
-    (sum / src.points.len().max(1) as f64).sqrt()
 }
 
 /// The column of `axes` nearest the direction a reflection `rotation` reverses.
