@@ -24,7 +24,7 @@ const WIDER: f64 = 2.0;
 const ONE_END: f64 = 0.1;
 /// Level-set lengths are averaged over this share of the sweep's area (the PSB temples' lengths
 /// ripple with the tessellation).
-const SMOOTHING: f64 = 0.01;
+pub(super) const SMOOTHING: f64 = 0.01;
 
 /// The arm parts among `labels` (#F welded faces of `s`, labels < `classes`).
 pub fn arm_parts(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<ArmPart> {
@@ -88,7 +88,7 @@ const WIDE: f64 = 3.0;
 
 /// Where a face of a sweep lies along the arm.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Reach {
+pub(super) enum Reach {
     Arm,
     /// Between the knee and the wide part: the carried labels stand.
     Knee,
@@ -96,12 +96,12 @@ enum Reach {
 }
 
 /// An arm region and the join faces near it, ordered along their Fiedler vector.
-struct ArmSweep {
+pub(super) struct ArmSweep {
     cut: NeckCut,
     /// Per entry of the cut's faces: the smoothed level-set length.
     smooth: Vec<f64>,
     /// Whether the arm lies at the high end of the order.
-    arm_high: bool,
+    pub(super) arm_high: bool,
     /// The arm's middle: its median position.
     middle: f64,
     /// The median smoothed length over the arm's outer half, and over the join faces.
@@ -113,6 +113,12 @@ struct ArmSweep {
 }
 
 impl ArmSweep {
+    /// An arm at one end of `cut` (high or low), with its `middle` position, its `width` and
+    /// its joins' (median smoothed level-set lengths, `smooth` per entry of the cut's faces).
+    pub(super) fn along(cut: NeckCut, smooth: Vec<f64>, arm_high: bool, middle: f64, width: f64, joins_width: f64) -> ArmSweep {
+        ArmSweep { cut, smooth, arm_high, middle, width, joins_width, border_past_middle: 0.0 }
+    }
+
     /// Narrow against its joins, and joined to them at one end: a template's arm.
     fn is_arm(&self) -> bool {
         self.is_narrow() && self.border_past_middle <= ONE_END
@@ -123,7 +129,7 @@ impl ArmSweep {
     }
 
     /// Per entry of the cut's faces: where it lies, walking from the arm's middle to the join.
-    fn reaches(&self) -> Vec<Reach> {
+    pub(super) fn reaches(&self) -> Vec<Reach> {
         let n = self.smooth.len();
         let mut reaches = vec![Reach::Join; n];
         let order: Vec<usize> = if self.arm_high { (0..n).rev().collect() } else { (0..n).collect() };
@@ -193,7 +199,7 @@ fn outer_side(x: f64, middle: f64, arm_high: bool) -> bool {
     if arm_high { x >= middle } else { x <= middle }
 }
 
-fn median(mut values: Vec<f64>) -> Option<f64> {
+pub(super) fn median(mut values: Vec<f64>) -> Option<f64> {
     values.sort_by(f64::total_cmp);
     values.get(values.len() / 2).copied()
 }

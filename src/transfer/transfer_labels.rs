@@ -1,4 +1,4 @@
-use super::{see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -90,6 +90,9 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         if rigid {
             let temples = temple_labels(templates, classes, &arm_labels);
             arm_pieces(target, &lenses, &temples, &mut p);
+            if arms.is_empty() && largest_piece_share(target) >= ONE_PIECE_SHARE {
+                place_frame_arms(target, &mut p, &temples);
+            }
             // A piece's faces carried as another label stay uncertain once it is made whole,
             // and so does all of a piece carried as two labels alike.
             agreement = Some(p.clone());

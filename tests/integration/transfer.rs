@@ -7,7 +7,7 @@ use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
 use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
-use lunette::transfer::{arm_parts, merge_stray_regions, neck_parts, ArmPart, place_necks, transfer_labels, Template, TransferRule};
+use lunette::transfer::{arm_parts, merge_stray_regions, neck_parts, ArmPart, place_frame_arms, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -339,6 +339,29 @@ fn a_real_template_fits_a_frame_in_one_piece_whose_temples_open_otherwise() {
         let accuracy = right / c.areas.iter().sum::<f64>();
         eprintln!("sport-b307 → {id}: {accuracy:.4}");
         assert!(accuracy >= 0.9, "sport-b307 → {id}: {accuracy:.4}");
+    }
+}
+
+#[test]
+fn a_frame_in_one_piece_shows_its_temples_by_its_own_shape() {
+    // Carried all as circle (1), the generated frame's temples (3) are found where its sweep
+    // stays narrow; a front without temples gains none (its rims' ends are no arms).
+    let (circle, bridge, temple) = (1, 2, 3);
+    for temples in [true, false] {
+        let frame = generate_frame(&FrameParams { resolution: 80, temples, ..Default::default() });
+        let s = Segmenter::new(load_mesh("m.off", write_off(&frame.mesh).as_bytes(), &NoFiles, Default::default()).unwrap(), &Default::default());
+        let truth: Vec<u32> = s.mesh.welded.input_face.iter().map(|&f| frame.labels[f as usize]).collect();
+        let mut p = DMatrix::from_fn(truth.len(), 4, |_, l| if l == circle as usize { 1.0 } else { 0.0 });
+        place_frame_arms(&s, &mut p, &[temple]);
+        let labels = argmax(&p);
+        let area = |keep: &dyn Fn(usize) -> bool| (0..truth.len()).filter(|&f| keep(f)).map(|f| s.areas[f]).sum::<f64>();
+        let found = area(&|f| truth[f] == temple && labels[f] == temple) / area(&|f| truth[f] == temple).max(f64::MIN_POSITIVE);
+        let astray = area(&|f| truth[f] != temple && labels[f] == temple) / area(&|_| true);
+        eprintln!("temples {temples}: found {found:.3}, astray {astray:.4}");
+        assert!(!temples || found >= 0.9, "temples found: {found:.3}");
+        // The level sets are averaged over 0.01 of the surface: so far into each tenon at most.
+        assert!(astray <= 0.02, "temple label off the temples: {astray:.4}");
+        assert!((0..truth.len()).all(|f| !(matches!(truth[f], 1 | 2) && labels[f] == temple)), "a rim or the bridge {circle}/{bridge} taken as temple");
     }
 }
 
