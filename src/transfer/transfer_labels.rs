@@ -1,4 +1,4 @@
-use super::{place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -254,24 +254,31 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 /// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
 /// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
 /// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
-/// width between frames. A target without lenses (a frame in one piece, open rims) looks among
-/// the template's faces but those of a lens's own label on lenses its file draws see-through
-/// (`lens_labels`; docs/transfer.md, 2026-12-20).
+/// width between frames. A target without lenses (a frame in one piece, open rims) takes no
+/// label of the lenses its template's file draws see-through (`lens_labels`; docs/transfer.md,
+/// 2026-12-20): a face nearest such a lens takes the label holding it (`lens_holders`: the
+/// rim, not the nose pad behind it), any other the label of the nearest face of another label.
 fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), target_lenses);
     let split = kind_s.contains(&true) && kind_t.contains(&true);
     let lens_label = see_through_lens_labels(t.segmenter, t.labels, &kind_s, classes);
+    let holders = if split { vec![None; classes] } else { lens_holders(t.segmenter, t.labels, &lens_label, classes) };
     let candidate = |f: usize, k: bool| if split { kind_s[f] == k } else { !lens_label[t.labels[f] as usize] };
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| candidate(f, k)).collect() };
-    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), Vec::new()] };
+    // Without split kinds, the second list is every face, to find those nearest a lens.
+    let every = || if lens_label.contains(&true) { (0..centroids.len()).collect() } else { Vec::new() };
+    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), every()] };
     // A template held wholly by lens labels leaves nothing else to look among.
     let faces = if faces[0].is_empty() { [(0..centroids.len()).collect(), Vec::new()] } else { faces };
     let trees = faces.each_ref().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
+        let q = sim.apply(c);
+        let held = (!split && !faces[1].is_empty()).then(|| holders[t.labels[faces[1][trees[1].nearest(q)]] as usize]).flatten();
         let k = (split && kind_t[f]) as usize;
-        p[(f, t.labels[faces[k][trees[k].nearest(sim.apply(c))]] as usize)] = 1.0;
+        let label = held.unwrap_or_else(|| t.labels[faces[k][trees[k].nearest(q)]]);
+        p[(f, label as usize)] = 1.0;
     }
     p
 }

@@ -365,6 +365,24 @@ fn a_frame_in_one_piece_shows_its_temples_by_its_own_shape() {
     }
 }
 
+#[test]
+fn a_real_template_finds_the_temples_of_a_frame_in_one_piece_opened_flat() {
+    // PSB 46 and 47 open their temples flat into the front's plane: the fit scaled the span,
+    // tip to tip, onto the eyeglasses' front, carried both temples as front and the nose pads
+    // onto a third of the front plate (0.500 and 0.284 right).
+    let eyeglasses = eyeglasses();
+    let pad = 3;
+    for (id, lab) in [(46, shared!("psb-glasses/semantic/46.lab")), (47, shared!("psb-glasses/semantic/47.lab"))] {
+        let (c, truth) = psb_semantic(id, lab);
+        let got = transfer_labels(&[Template { segmenter: &eyeglasses.0, labels: &eyeglasses.1 }], 5, &c, TransferRule::Auto).unwrap();
+        let right: f64 = (0..truth.len()).filter(|&f| (got.labels[f] == 0) == (truth[f] == 1) && got.labels[f] <= 1).map(|f| c.areas[f]).sum();
+        let accuracy = right / c.areas.iter().sum::<f64>();
+        eprintln!("eyeglasses → {id}: {accuracy:.4}");
+        assert!(accuracy >= 0.95, "eyeglasses → {id}: {accuracy:.4}");
+        assert!(!got.labels.contains(&pad), "eyeglasses → {id}: nose pad carried");
+    }
+}
+
 /// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
 /// its `truth`: real temple (0) against PSB temple (1); front, lens and nose pad against PSB
 /// front (0).
