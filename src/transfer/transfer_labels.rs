@@ -90,7 +90,8 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
         if rigid {
             let temples = temple_labels(templates, classes, &arm_labels);
             arm_pieces(target, &lenses, &temples, &mut p);
-            if arms.is_empty() && largest_piece_share(target) >= ONE_PIECE_SHARE {
+            // A fit askew carries an arm as its join, where `place_arms` finds no region to move.
+            if largest_piece_share(target) >= ONE_PIECE_SHARE {
                 place_frame_arms(target, &mut p, &temples);
             }
             // A piece's faces carried as another label stay uncertain once it is made whole,
