@@ -22,36 +22,33 @@ const WIDER: f64 = 2.0;
 /// the front is an arm, ended where the sweep widens (`ArmSweep::reaches`). Its faces take the
 /// temple label (of `temples`) carried most onto them, or the first; faces past where it widens
 /// lose any temple label to the other label carried most there. `p`: #F×K over `target`'s
-/// welded faces, changed in place. A frame not in one piece, or without two narrow ends, is left.
+/// welded faces, changed in place. The sweep covers the frame's largest piece (at least 0.9 of
+/// its area, `neck_cut`); a frame without such a piece, or without two narrow ends, is left.
 pub fn place_frame_arms(target: &Segmenter, p: &mut DMatrix<f64>, temples: &[u32]) {
     let Some(&first) = temples.first() else { return };
     let all = vec![true; target.areas.len()];
     let Some(cut) = neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &all).ok().flatten() else { return };
-    if cut.faces.len() < all.len() {
-        return;
-    }
-    let Some(ends) = [false, true].map(|high| end_arm(&cut, high)).into_iter().collect::<Option<Vec<_>>>() else { return };
+    let smooth = cut.smoothed_lengths(SMOOTHING);
+    let Some(front) = median((0..smooth.len()).filter(|&i| (cut.position[i] - 0.5).abs() <= 0.5 - FRONT_SPAN).map(|i| smooth[i]).collect()) else { return };
+    let Some(ends) = [false, true].map(|high| end_arm(&cut, &smooth, front, high)).into_iter().collect::<Option<Vec<_>>>() else { return };
     let labels = argmax(p);
     for sweep in &ends {
         let half: Vec<usize> = (0..cut.faces.len()).filter(|&i| (cut.position[i] >= 0.5) == sweep.arm_high).collect();
         let reaches = sweep.reaches();
-        let arm: Vec<usize> = half.iter().filter(|&&i| reaches[i] == Reach::Arm).map(|&i| cut.faces[i]).collect();
+        let faces_at = |reach: Reach| -> Vec<usize> { half.iter().filter(|&&i| reaches[i] == reach).map(|&i| cut.faces[i]).collect() };
+        let (arm, join) = (faces_at(Reach::Arm), faces_at(Reach::Join));
         let label = most_carried(target, &labels, &arm, &|l| temples.contains(&l)).unwrap_or(first);
-        let join: Vec<usize> = half.iter().filter(|&&i| reaches[i] == Reach::Join).map(|&i| cut.faces[i]).collect();
-        let front = most_carried(target, &labels, &join, &|l| !temples.contains(&l));
         arm.iter().for_each(|&f| give(p, f, label as usize, label as usize, 1.0));
+        let Some(front_label) = most_carried(target, &labels, &join, &|l| !temples.contains(&l)) else { continue };
         for &f in join.iter().filter(|&&f| temples.contains(&labels[f])) {
-            if let Some(front) = front {
-                give(p, f, labels[f] as usize, front as usize, 0.0);
-            }
+            give(p, f, labels[f] as usize, front_label as usize, 0.0);
         }
     }
 }
 
-/// The arm at the high (or low) end of the frame's sweep, if that end is narrow against the front.
-fn end_arm(cut: &NeckCut, high: bool) -> Option<ArmSweep> {
-    let smooth = cut.smoothed_lengths(SMOOTHING);
-    let front = median((0..smooth.len()).filter(|&i| (cut.position[i] - 0.5).abs() <= 0.5 - FRONT_SPAN).map(|i| smooth[i]).collect())?;
+/// The arm at the high (or low) end of the frame's sweep `cut` (`smooth`: its smoothed
+/// level-set lengths), if that end is narrow against the `front`'s width.
+fn end_arm(cut: &NeckCut, smooth: &[f64], front: f64, high: bool) -> Option<ArmSweep> {
     let from_end: Vec<usize> = if high { (0..smooth.len()).rev().collect() } else { (0..smooth.len()).collect() };
     let run: Vec<usize> = from_end.into_iter().take_while(|&i| smooth[i] <= ARM_UNDER * front).collect();
     let share = |i: usize| if high { 1.0 - cut.position[i] } else { cut.position[i] };
@@ -59,7 +56,7 @@ fn end_arm(cut: &NeckCut, high: bool) -> Option<ArmSweep> {
     let width = median(run.iter().filter(|&&i| share(i) <= reach / 2.0).map(|&i| smooth[i]).collect())?;
     let middle = cut.position[run[run.len() / 2]];
     let arm = reach >= MIN_ARM_SHARE && front >= WIDER * width && width > 0.0;
-    arm.then(|| ArmSweep::along(cut.clone(), smooth, high, middle, width, front))
+    arm.then(|| ArmSweep::along(cut.clone(), smooth.to_vec(), high, middle, width, front))
 }
 
 /// The label `keep` allows that holds most of the area of `faces` (#F `labels`), if any.
