@@ -335,8 +335,7 @@ fn a_real_template_fits_a_frame_in_one_piece_whose_temples_open_otherwise() {
     for (id, lab) in [(49, shared!("psb-glasses/semantic/49.lab")), (43, shared!("psb-glasses/semantic/43.lab"))] {
         let (c, truth) = psb_semantic(id, lab);
         let got = transfer_labels(&[Template { segmenter: &sport.0, labels: &sport.1 }], 5, &c, TransferRule::Auto).unwrap();
-        let right: f64 = (0..truth.len()).filter(|&f| (got.labels[f] == 0) == (truth[f] == 1) && got.labels[f] <= 1).map(|f| c.areas[f]).sum();
-        let accuracy = right / c.areas.iter().sum::<f64>();
+        let accuracy = real_labels_on_psb_accuracy(&got.labels, &truth, &c.areas);
         eprintln!("sport-b307 → {id}: {accuracy:.4}");
         assert!(accuracy >= 0.9, "sport-b307 → {id}: {accuracy:.4}");
     }
@@ -375,12 +374,18 @@ fn a_real_template_finds_the_temples_of_a_frame_in_one_piece_opened_flat() {
     for (id, lab) in [(46, shared!("psb-glasses/semantic/46.lab")), (47, shared!("psb-glasses/semantic/47.lab"))] {
         let (c, truth) = psb_semantic(id, lab);
         let got = transfer_labels(&[Template { segmenter: &eyeglasses.0, labels: &eyeglasses.1 }], 5, &c, TransferRule::Auto).unwrap();
-        let right: f64 = (0..truth.len()).filter(|&f| (got.labels[f] == 0) == (truth[f] == 1) && got.labels[f] <= 1).map(|f| c.areas[f]).sum();
-        let accuracy = right / c.areas.iter().sum::<f64>();
+        let accuracy = real_labels_on_psb_accuracy(&got.labels, &truth, &c.areas);
         eprintln!("eyeglasses → {id}: {accuracy:.4}");
         assert!(accuracy >= 0.95, "eyeglasses → {id}: {accuracy:.4}");
         assert!(!got.labels.contains(&pad), "eyeglasses → {id}: nose pad carried");
     }
+}
+
+/// The share of a PSB frame's area whose real-frame `labels` (temple 0, front 1; a lens, nose
+/// pad or hardware label is wrong) match its front/temple `truth` (front 0, temple 1).
+fn real_labels_on_psb_accuracy(labels: &[u32], truth: &[u32], areas: &[f64]) -> f64 {
+    let right: f64 = (0..truth.len()).filter(|&f| (labels[f] == 0) == (truth[f] == 1) && labels[f] <= 1).map(|f| areas[f]).sum();
+    right / areas.iter().sum::<f64>()
 }
 
 /// The share of a real frame's area (hardware aside) whose PSB front/temple `labels` match
