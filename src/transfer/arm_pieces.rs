@@ -44,7 +44,7 @@ pub fn arm_pieces(target: &Segmenter, lenses: &[bool], arms: &[u32], p: &mut DMa
 }
 
 /// The label among `held` (area per label) that `keep` allows and holds most, if any holds some.
-fn most(held: &[f64], keep: &dyn Fn(u32) -> bool) -> Option<u32> {
+pub(super) fn most(held: &[f64], keep: &dyn Fn(u32) -> bool) -> Option<u32> {
     (0..held.len() as u32).filter(|&l| keep(l) && held[l as usize] > 0.0).max_by(|&a, &b| held[a as usize].total_cmp(&held[b as usize]))
 }
 

@@ -1,4 +1,5 @@
 use super::arm_parts::{median, ArmSweep, Reach, SMOOTHING};
+use super::arm_pieces::most;
 use super::neck_cut::{neck_cut, NeckCut};
 use super::neck_parts::give;
 use crate::segment::{argmax, Segmenter};
@@ -61,9 +62,7 @@ fn end_arm(cut: &NeckCut, smooth: &[f64], front: f64, high: bool) -> Option<ArmS
 
 /// The label `keep` allows that holds most of the area of `faces` (#F `labels`), if any.
 fn most_carried(target: &Segmenter, labels: &[u32], faces: &[usize], keep: &dyn Fn(u32) -> bool) -> Option<u32> {
-    let mut area = std::collections::BTreeMap::new();
-    for &f in faces.iter().filter(|&&f| keep(labels[f])) {
-        *area.entry(labels[f]).or_insert(0.0) += target.areas[f];
-    }
-    area.into_iter().max_by(|a, b| a.1.total_cmp(&b.1)).map(|(l, _)| l)
+    let mut held = vec![0.0; labels.iter().max().map_or(0, |&l| l as usize + 1)];
+    faces.iter().for_each(|&f| held[labels[f] as usize] += target.areas[f]);
+    most(&held, keep)
 }
