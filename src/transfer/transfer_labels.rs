@@ -1,4 +1,4 @@
-use super::{lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{drawn_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -49,7 +49,8 @@ const SEEDS_PER_LABEL: usize = 20;
 const COPY_SEEDS: (usize, usize) = (30, 10);
 
 /// Labels for `target` (#F welded faces over `classes` labels) from `templates`, by `rule`.
-/// Several templates are fused per face: their label distributions are averaged. `fmap`
+/// Several templates are fused per face: their label distributions are averaged, each label
+/// over the templates that draw it (`fuse_label_sums`). `fmap`
 /// seeds the default segmentation where the carried labels are clear (`carried_seeds`).
 pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmenter, rule: TransferRule) -> Result<Transferred, SegmentError> {
     if templates.is_empty() {
@@ -73,7 +74,7 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
             }
         };
     }
-    p /= templates.len() as f64;
+    fuse_label_sums(&mut p, &drawn_labels(templates.iter().map(|t| t.labels), classes), templates.len());
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
     let lenses = if rigid { target_lenses } else { Vec::new() };

@@ -822,3 +822,24 @@ fn opaque_lenses_are_found_with_the_temples_folded_behind_them() {
         assert!(wrong == 0.0 && right >= 0.99 * lenses, "temples turned {degrees}°: {right} of {lenses} found, {wrong} wrongly");
     }
 }
+
+#[test]
+fn a_label_only_one_template_draws_is_carried_from_all_templates_at_once() {
+    // Only the eyeglasses draw nose pads: fused with two templates without them, the pads'
+    // share was a third at most and generated aviator and round frames got none (nose pad
+    // IoU 0, 0.9814 and 0.9766 of the surface right; from the eyeglasses alone 1.000).
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let frames = [eyeglasses(), plastic_sunglasses(), sport_b307()];
+    let templates: Vec<Template> = frames.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
+    for style in [PiecesStyle::Aviator, PiecesStyle::Round] {
+        let frame = generate_frame_in_pieces(style);
+        let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+        let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+        let target = Segmenter::new(mesh, &Default::default());
+        let got = transfer_labels(&templates, 5, &target, TransferRule::Auto).unwrap();
+        let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
+        let pads = class_iou(&got.labels, &truth, &target.areas, 5)[3].unwrap();
+        eprintln!("{style:?} from all three: {accuracy:.4}, nose pad IoU {pads:.3}");
+        assert!(pads >= 0.9 && accuracy >= 0.98, "{style:?}: {accuracy:.4}, nose pad IoU {pads:.3}");
+    }
+}
