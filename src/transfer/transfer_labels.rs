@@ -1,4 +1,4 @@
-use super::{drawn_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -78,6 +78,9 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
     let lenses = if rigid { target_lenses } else { Vec::new() };
+    if rigid {
+        drop_small_piece_labels(target, &lenses, &small_piece_labels(templates, classes), &mut p);
+    }
     let (mut agreement, mut clear) = (None, None);
     if !matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
         let arms = merge_arm_parts(&templates.iter().map(|t| arm_parts(t.segmenter, t.labels, classes)).collect::<Vec<_>>());

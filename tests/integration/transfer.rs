@@ -697,16 +697,23 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
 
 #[test]
 fn a_piece_carried_as_two_labels_alike_is_uncertain() {
-    // Sport B307 with its temples turned 15° outward: its end pieces, where the plastic
-    // sunglasses' hinges are, are carried part hardware, part front, and made whole the wrong
-    // way.
-    let (a, la) = plastic_sunglasses();
-    let (c, truth) = sport_b307();
-    let c = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
-    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
-    let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
-    eprintln!("plastic sunglasses → sport-b307 splayed: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
-    assert!(wrong > 0.01 && flagged >= 0.8, "{flagged} of {wrong}");
+    // A generated aviator whose left rim is drawn half front, half hardware, carried onto
+    // itself: the rim is made one label, so half of it is wrong, and that half must be in doubt.
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let frame = generate_frame_in_pieces(PiecesStyle::Aviator);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let mut labels: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let s = Segmenter::new(mesh, &Default::default());
+    let centroids = s.mesh.welded.mesh.centroids();
+    let pieces = s.mesh.piece_faces();
+    let rim = pieces.iter().filter(|p| labels[p[0]] == 1 && centroids[p[0]][0] < 0.0).max_by_key(|p| p.len()).unwrap();
+    let mut xs: Vec<f64> = rim.iter().map(|&f| centroids[f][0]).collect();
+    xs.sort_by(f64::total_cmp);
+    rim.iter().filter(|&&f| centroids[f][0] < xs[xs.len() / 2]).for_each(|&f| labels[f] = 4);
+    let got = transfer_labels(&[Template { segmenter: &s, labels: &labels }], 5, &s, TransferRule::Auto).unwrap();
+    let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, &labels, &s.areas);
+    eprintln!("aviator, a rim drawn as two labels, onto itself: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
+    assert!(wrong > 0.005 && flagged >= 0.8, "{flagged} of {wrong}");
     // A front carried 2 : 1 as front and as the template's nose pads is not in doubt.
     let (a, la) = eyeglasses();
     let (c, truth) = plastic_sunglasses();
@@ -714,6 +721,20 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     let (wrong, _, uncertain) = error_shares(&got.labels, &got.confidence, &truth, &c.areas);
     eprintln!("eyeglasses → plastic sunglasses: {:.4}, {uncertain:.3} of the surface below 0.5 confidence", 1.0 - wrong);
     assert!(uncertain <= 0.1, "{uncertain} of the surface uncertain");
+}
+
+#[test]
+fn a_frames_end_pieces_are_not_hardware_far_smaller_than_them() {
+    // Sport B307 with its temples turned 15° outward: its end pieces, where the plastic
+    // sunglasses' hinges are, were carried part hardware, part front, and made whole the wrong
+    // way (0.98 of the surface right); the hinges are a tenth of an end piece's length.
+    let (a, la) = plastic_sunglasses();
+    let (c, truth) = sport_b307();
+    let c = Segmenter::new(splay_temples(&c.mesh, &truth, 0, 15.0), &Default::default());
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    eprintln!("plastic sunglasses → sport-b307 splayed: {accuracy:.4}");
+    assert!(accuracy >= 0.999, "{accuracy:.4}");
 }
 
 /// The share of the surface `labels` (#F) get wrong against `truth`, the share of that below 0.5
@@ -843,3 +864,21 @@ fn a_label_only_one_template_draws_is_carried_from_all_templates_at_once() {
         assert!(pads >= 0.9 && accuracy >= 0.98, "{style:?}: {accuracy:.4}, nose pad IoU {pads:.3}");
     }
 }
+
+#[test]
+fn a_templates_nose_pads_go_onto_no_piece_far_longer_than_they_are() {
+    // A generated browline's lower wires, under its lenses, lie nearest the eyeglasses' nose
+    // pads once aligned: carried as pads, 0.9209 of the surface right.
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let (a, la) = eyeglasses();
+    let frame = generate_frame_in_pieces(PiecesStyle::Browline);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let target = Segmenter::new(mesh, &Default::default());
+    let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &target, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
+    let pads: f64 = (0..truth.len()).filter(|&f| got.labels[f] == 3).map(|f| target.areas[f]).sum();
+    eprintln!("eyeglasses → browline: {accuracy:.4}, carried as nose pad {pads:.2e}");
+    assert!(pads == 0.0 && accuracy >= 0.98, "{accuracy:.4}, {pads:.2e} carried as nose pad (the browline has none)");
+}
+
