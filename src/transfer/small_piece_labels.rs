@@ -7,7 +7,7 @@ use nalgebra::DMatrix;
 /// A label drawn only as pieces of its own no longer than this share of the frame's diagonal
 /// (the eyeglasses' nose pads with their arms 0.06, the plastic sunglasses' hinges and screws
 /// 0.03; a rim 0.3, a temple 0.6) ...
-const SMALL_PIECE: f64 = 0.15;
+const SMALL_PIECE: f64 = 0.1;
 /// ... is carried onto no target piece longer than this many times the longest of them.
 const LONGER: f64 = 2.0;
 /// A piece is drawn as a label when the label holds this share of its area.

@@ -882,3 +882,23 @@ fn a_templates_nose_pads_go_onto_no_piece_far_longer_than_they_are() {
     assert!(pads == 0.0 && accuracy >= 0.98, "{accuracy:.4}, {pads:.2e} carried as nose pad (the browline has none)");
 }
 
+
+
+#[test]
+fn a_rimless_templates_front_of_short_pieces_is_still_a_front() {
+    // A generated rimless frame's front is its bridge and end pieces (0.12 and 0.05 of its
+    // diagonal); its lens screws sit where other frames have rims. Its screws carried onto
+    // sport-b307's rims gave 0.6371 of the surface right; its front counted as small pieces
+    // as well, onto the plastic sunglasses' rims, 0.7326.
+    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    let frame = generate_frame_in_pieces(PiecesStyle::Rimless);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let labels: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let template = Segmenter::new(mesh, &Default::default());
+    for (name, (c, truth)) in [("sport-b307", sport_b307()), ("plastic sunglasses", plastic_sunglasses())] {
+        let got = transfer_labels(&[Template { segmenter: &template, labels: &labels }], 5, &c, TransferRule::Auto).unwrap();
+        let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+        eprintln!("rimless → {name}: {accuracy:.4}");
+        assert!(accuracy >= 0.97, "rimless → {name}: {accuracy:.4}");
+    }
+}
