@@ -2,7 +2,7 @@ use super::small_parts_of_pieces::piece_label_areas;
 use super::Template;
 use crate::mesh::{BoundingBox, LoadedMesh};
 use crate::segment::Segmenter;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// A label drawn only as pieces of its own no longer than this share of the frame's diagonal
 /// (the eyeglasses' nose pads with their arms 0.06, the plastic sunglasses' hinges and screws
@@ -36,25 +36,28 @@ pub fn small_piece_labels(templates: &[Template], classes: usize) -> Vec<Option<
 /// Takes, in `p` (#F×K, rows scaled back to sum 1), each label with a bound in `longest` (K,
 /// from `small_piece_labels`) off the faces of every target piece longer than it, lenses
 /// (`lenses`, #F) aside: a browline's lower wire nearest the eyeglasses' nose pads is no nose
-/// pad. A piece carried as nothing else keeps what it was carried as.
+/// pad. A face carried as nothing else takes what the rest of its piece is carried as; a piece
+/// carried as nothing else keeps what it was carried as.
 pub fn drop_small_piece_labels(target: &Segmenter, lenses: &[bool], longest: &[Option<f64>], p: &mut DMatrix<f64>) {
     if longest.iter().all(Option::is_none) {
         return;
     }
     let extents = piece_extents(&target.mesh);
     for (piece, faces) in target.mesh.piece_faces().into_iter().enumerate() {
-        let faces: Vec<usize> = faces.into_iter().filter(|&f| !lenses[f]).collect();
         let drop: Vec<usize> = (0..longest.len()).filter(|&c| longest[c].is_some_and(|l| extents[piece] > l)).collect();
-        let kept: f64 = faces.iter().map(|&f| (0..longest.len()).filter(|c| !drop.contains(c)).map(|c| p[(f, c)]).sum::<f64>()).sum();
+        let faces: Vec<usize> = faces.into_iter().filter(|&f| !lenses[f]).collect();
+        let mut rest = DVector::zeros(longest.len());
+        faces.iter().for_each(|&f| rest += p.row(f).transpose() * target.areas[f]);
+        drop.iter().for_each(|&c| rest[c] = 0.0);
+        let kept = rest.sum();
         if drop.is_empty() || kept == 0.0 {
             continue;
         }
         for &f in &faces {
             drop.iter().for_each(|&c| p[(f, c)] = 0.0);
             let sum = p.row(f).sum();
-            if sum > 0.0 {
-                p.row_mut(f).scale_mut(1.0 / sum);
-            }
+            let row = if sum > 0.0 { p.row(f) / sum } else { rest.transpose() / kept };
+            p.set_row(f, &row);
         }
     }
 }

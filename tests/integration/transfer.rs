@@ -902,3 +902,27 @@ fn a_rimless_templates_front_of_short_pieces_is_still_a_front() {
         assert!(accuracy >= 0.97, "rimless → {name}: {accuracy:.4}");
     }
 }
+
+#[test]
+fn a_library_of_frames_in_one_piece_and_one_with_lenses_labels_a_real_frames_lenses() {
+    // Two PSB frames (temple and front only) and the eyeglasses, all at once, onto the plastic
+    // sunglasses: averaged over all three the eyeglasses' lens had a third of each face's vote
+    // and the lenses came out front (0.6114 of the surface right with all ten PSB frames).
+    let psb: Vec<(Segmenter, Vec<u32>)> = [(41, shared!("psb-glasses/semantic/41.lab")), (42, shared!("psb-glasses/semantic/42.lab"))]
+        .into_iter()
+        .map(|(id, lab)| {
+            let (s, front_temple) = psb_semantic(id, lab);
+            // The real frames' numbering: 0 temple, 1 front.
+            (s, front_temple.iter().map(|&l| 1 - l).collect())
+        })
+        .collect();
+    let (e, le) = eyeglasses();
+    let (c, truth) = plastic_sunglasses();
+    let mut templates: Vec<Template> = psb.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
+    templates.push(Template { segmenter: &e, labels: &le });
+    let got = transfer_labels(&templates, 5, &c, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
+    let lens = class_iou(&got.labels, &truth, &c.areas, 5)[2].unwrap();
+    eprintln!("PSB 41, 42 and the eyeglasses → plastic sunglasses: {accuracy:.4}, lens IoU {lens:.3}");
+    assert!(accuracy >= 0.95 && lens >= 0.95, "{accuracy:.4}, lens IoU {lens:.3}");
+}
