@@ -255,7 +255,7 @@ fn write_target(l: &Labelled, target: &str, out: &str, confidence: Option<&str>,
     let uncertain: f64 = (0..s.areas.len()).filter(|&f| l.result.confidence[f] < 0.5).map(|f| s.areas[f]).sum::<f64>() / s.areas.iter().sum::<f64>();
     let (prepared, total) = l.seconds;
     Ok(serde_json::json!({
-        "target": target, "rule": l.result.rule.name(), "templates": l.templates, "fusion": "mean of the templates' label distributions",
+        "target": target, "rule": l.result.rule.name(), "templates": l.templates, "fusion": "mean of the templates' label distributions, each label over the templates that draw it",
         "source": l.template_seconds, "target_spectrum": prepared, "transfer_and_segment": total - prepared,
         "total": l.template_seconds + total, "seeds": l.result.seeds.len(), "uncertain_share": uncertain,
         "stages": l.result.timings,
