@@ -3,9 +3,9 @@ use nalgebra::DMatrix;
 /// The fused per-face label distribution (#F×K) of several templates, from the sum `p` of
 /// theirs (#F×K) and `drawn` (K: how many of the `templates` draw each label). Each label is
 /// averaged over the templates that draw it: the others cannot say it, so their silence is no
-/// vote against it (the one template with nose pads puts them where it finds them, at 1 : 2
-/// against the others' label there; docs/transfer.md, "Labels only some templates draw").
-/// Rows are then scaled to sum to 1; with every label drawn by all, this is the plain mean.
+/// vote against it (where the one template with nose pads of three says pad, 1, and the
+/// others front, 2/3, the face is 0.6 pad; docs/transfer.md, "Labels only some templates
+/// draw"). Rows are then scaled to sum to 1; with every label drawn by all, the plain mean.
 pub fn fuse_label_sums(p: &mut DMatrix<f64>, drawn: &[usize], templates: usize) {
     if drawn.iter().all(|&n| n == templates) {
         *p /= templates as f64;
