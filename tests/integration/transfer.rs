@@ -699,10 +699,8 @@ fn a_frame_in_one_piece_keeps_its_parts_under_a_rigid_copy() {
 fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     // A generated aviator whose left rim is drawn half front, half hardware, carried onto
     // itself: the rim is made one label, so half of it is wrong, and that half must be in doubt.
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
-    let frame = generate_frame_in_pieces(PiecesStyle::Aviator);
-    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-    let mut labels: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    use lunette::generate::PiecesStyle;
+    let (mesh, mut labels) = generated_in_pieces(PiecesStyle::Aviator);
     let s = Segmenter::new(mesh, &Default::default());
     let centroids = s.mesh.welded.mesh.centroids();
     let pieces = s.mesh.piece_faces();
@@ -794,10 +792,8 @@ fn frames_in_pieces_whose_temples_open_flat_transfer_by_their_fronts() {
 fn temples_turned_at_their_hinges_take_their_tips_with_them() {
     // A generated aviator's temples are a wire and a tip sleeve, two pieces each: turned one by
     // one about its own front end, a tip left its wire.
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
-    let frame = generate_frame_in_pieces(PiecesStyle::Aviator);
-    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    use lunette::generate::PiecesStyle;
+    let (mesh, truth) = generated_in_pieces(PiecesStyle::Aviator);
     let folded = splay_temples(&mesh, &truth, 0, -80.0);
     let centres = |m: &lunette::mesh::LoadedMesh| -> Vec<[f64; 3]> {
         let mut sums = vec![([0.0; 3], 0.0); m.topology.components];
@@ -830,10 +826,8 @@ fn opaque_lenses_are_found_with_the_temples_folded_behind_them() {
     // Folded behind a generated browline's front, its temples made the frame's height and
     // depth alike (variances 0.98 of each other): the front view's depth came out tilted by 55°
     // and neither opaque lens was found (from sport-b307, 0.5523 of the surface right).
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
-    let frame = generate_frame_in_pieces(PiecesStyle::Browline);
-    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    use lunette::generate::PiecesStyle;
+    let (mesh, truth) = generated_in_pieces(PiecesStyle::Browline);
     for degrees in [0.0, -80.0] {
         let turned = splay_temples(&mesh, &truth, 0, degrees);
         let found = lunette::mesh::lens_faces(&turned);
@@ -849,13 +843,11 @@ fn a_label_only_one_template_draws_is_carried_from_all_templates_at_once() {
     // Only the eyeglasses draw nose pads: fused with two templates without them, the pads'
     // share was a third at most and generated aviator and round frames got none (nose pad
     // IoU 0, 0.9814 and 0.9766 of the surface right; from the eyeglasses alone 1.000).
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    use lunette::generate::PiecesStyle;
     let frames = [eyeglasses(), plastic_sunglasses(), sport_b307()];
     let templates: Vec<Template> = frames.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
     for style in [PiecesStyle::Aviator, PiecesStyle::Round] {
-        let frame = generate_frame_in_pieces(style);
-        let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-        let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+        let (mesh, truth) = generated_in_pieces(style);
         let target = Segmenter::new(mesh, &Default::default());
         let got = transfer_labels(&templates, 5, &target, TransferRule::Auto).unwrap();
         let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
@@ -869,11 +861,9 @@ fn a_label_only_one_template_draws_is_carried_from_all_templates_at_once() {
 fn a_templates_nose_pads_go_onto_no_piece_far_longer_than_they_are() {
     // A generated browline's lower wires, under its lenses, lie nearest the eyeglasses' nose
     // pads once aligned: carried as pads, 0.9209 of the surface right.
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
+    use lunette::generate::PiecesStyle;
     let (a, la) = eyeglasses();
-    let frame = generate_frame_in_pieces(PiecesStyle::Browline);
-    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let (mesh, truth) = generated_in_pieces(PiecesStyle::Browline);
     let target = Segmenter::new(mesh, &Default::default());
     let got = transfer_labels(&[Template { segmenter: &a, labels: &la }], 5, &target, TransferRule::Auto).unwrap();
     let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
@@ -890,10 +880,8 @@ fn a_rimless_templates_front_of_short_pieces_is_still_a_front() {
     // diagonal); its lens screws sit where other frames have rims. Its screws carried onto
     // sport-b307's rims gave 0.6371 of the surface right; its front counted as small pieces
     // as well, onto the plastic sunglasses' rims, 0.7326.
-    use lunette::generate::{generate_frame_in_pieces, PiecesStyle};
-    let frame = generate_frame_in_pieces(PiecesStyle::Rimless);
-    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
-    let labels: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    use lunette::generate::PiecesStyle;
+    let (mesh, labels) = generated_in_pieces(PiecesStyle::Rimless);
     let template = Segmenter::new(mesh, &Default::default());
     for (name, (c, truth)) in [("sport-b307", sport_b307()), ("plastic sunglasses", plastic_sunglasses())] {
         let got = transfer_labels(&[Template { segmenter: &template, labels: &labels }], 5, &c, TransferRule::Auto).unwrap();
@@ -925,4 +913,13 @@ fn a_library_of_frames_in_one_piece_and_one_with_lenses_labels_a_real_frames_len
     let lens = class_iou(&got.labels, &truth, &c.areas, 5)[2].unwrap();
     eprintln!("PSB 41, 42 and the eyeglasses → plastic sunglasses: {accuracy:.4}, lens IoU {lens:.3}");
     assert!(accuracy >= 0.95 && lens >= 0.95, "{accuracy:.4}, lens IoU {lens:.3}");
+}
+
+/// A generated frame in pieces as a glTF file gives it (named parts), with its classes per
+/// welded face.
+fn generated_in_pieces(style: lunette::generate::PiecesStyle) -> (lunette::mesh::LoadedMesh, Vec<u32>) {
+    let frame = lunette::generate::generate_frame_in_pieces(style);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let classes = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    (mesh, classes)
 }
