@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The benchmarks: the spectrum (native, wasm in Node, scipy's ARPACK), the pipeline, the page,
-# and a catalogue of frames labelled in one call.
+# a catalogue of frames labelled in one call, and a library of twelve templates.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -17,3 +17,4 @@ node bench/spectrum.mjs "$@"
 node bench/segment.mjs
 node bench/page.mjs
 node bench/catalogue.mjs
+node bench/library.mjs
