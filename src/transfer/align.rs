@@ -30,7 +30,8 @@ pub(super) struct Samples {
     pub(super) normals: Vec<Vector3<f64>>,
 }
 
-const MAX_SAMPLES: usize = 4000;
+/// Samples of each frame in a whole fit.
+pub const MAX_SAMPLES: usize = 4000;
 pub(super) const ICP_ITERATIONS: usize = 30;
 const COARSE_ITERATIONS: usize = 8;
 /// Coarse candidates refined in full: near-symmetric frames leave several close contenders.
@@ -78,23 +79,41 @@ fn frame(points: &[Vector3<f64>]) -> (Vector3<f64>, f64, Matrix3<f64>) {
     (c, rms, axes)
 }
 
+/// What a rigid fit needs of one frame, found once however many frames it is fitted to: its
+/// area-weighted samples, their centroid, RMS radius and principal axes (columns, by
+/// decreasing variance), and the axis across which it mirrors itself, if one.
+pub struct FitFrame {
+    samples: Samples,
+    centroid: Vector3<f64>,
+    rms: f64,
+    axes: Matrix3<f64>,
+    mirror: Option<usize>,
+}
+
+impl FitFrame {
+    /// The fit frame of `mesh` from at most `most` samples.
+    pub fn new(mesh: &TriMesh, most: usize) -> Self {
+        let samples = samples(mesh, most);
+        let (centroid, rms, axes) = frame(&samples.points);
+        let mirror = mirror_axis(&samples, centroid, rms, &axes);
+        FitFrame { samples, centroid, rms, axes, mirror }
+    }
+}
+
 /// The similarity that brings `target` onto `template`, and its RMS point-to-plane residual
 /// relative to the template's size.
 pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
-    align_sampled(template, target, MAX_SAMPLES)
+    align_frames(&FitFrame::new(template, MAX_SAMPLES), &FitFrame::new(target, MAX_SAMPLES))
 }
 
-/// `align` from at most `most` samples of each mesh.
-pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Similarity, f64) {
-    let (src, dst) = (samples(target, most), samples(template, most));
-    let (c_src, r_src, axes_src) = frame(&src.points);
-    let (c_dst, r_dst, axes_dst) = frame(&dst.points);
-    let scale = r_dst / r_src;
+/// `align` from the frames' fit frames (`FitFrame::new` with at most `MAX_SAMPLES`, or fewer).
+pub fn align_frames(template: &FitFrame, target: &FitFrame) -> (Similarity, f64) {
+    let (src, dst) = (&target.samples, &template.samples);
+    let scale = template.rms / target.rms;
     let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
     // Bilateral symmetry is the one thing every frame's pose keeps: where both frames show it,
     // only frames that bring one plane of symmetry onto the other are tried.
-    let mirrors = (mirror_axis(&src, c_src, r_src, &axes_src), mirror_axis(&dst, c_dst, r_dst, &axes_dst));
-    let keeps_symmetry = |perm: &[usize; 3]| match mirrors {
+    let keeps_symmetry = |perm: &[usize; 3]| match (target.mirror, template.mirror) {
         (Some(a), Some(b)) => perm[a] == b,
         _ => true,
     };
@@ -107,10 +126,10 @@ pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Simi
     for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]].into_iter().filter(keeps_symmetry) {
         for signs in 0..8 {
             let s = Matrix3::from_diagonal(&Vector3::from(std::array::from_fn::<f64, 3, _>(|k| if signs >> k & 1 == 1 { -1.0 } else { 1.0 })));
-            let p = Matrix3::from_columns(&perm.map(|i| axes_dst.column(i).into_owned()));
-            let rotation = p * s * axes_src.transpose();
-            let start = Similarity { scale, rotation, translation: c_dst - rotation * c_src * scale };
-            candidates.push(icp(start, &coarse, &dst, &tree, COARSE_ITERATIONS));
+            let p = Matrix3::from_columns(&perm.map(|i| template.axes.column(i).into_owned()));
+            let rotation = p * s * target.axes.transpose();
+            let start = Similarity { scale, rotation, translation: template.centroid - rotation * target.centroid * scale };
+            candidates.push(icp(start, &coarse, dst, &tree, COARSE_ITERATIONS));
         }
     }
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
@@ -119,12 +138,12 @@ pub fn align_sampled(template: &TriMesh, target: &TriMesh, most: usize) -> (Simi
     let (sim, _, _) = candidates
         .iter()
         .take(FINALISTS)
-        .map(|&(start, _)| icp(start, &src, &dst, &tree, ICP_ITERATIONS))
-        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, &src, &dst, KEPT))))
+        .map(|&(start, _)| icp(start, src, dst, &tree, ICP_ITERATIONS))
+        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, src, dst, KEPT))))
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .expect("at least 16 candidates were tried");
     // The residual over every sample: how far carried seeds must keep from borders.
-    (sim, plane_residual(&sim, &src, &dst, &tree) / r_dst)
+    (sim, plane_residual(&sim, src, dst, &tree) / template.rms)
 }
 
 /// RMS point-to-plane distance from the samples `src` moved by `sim` to the nearest of `dst`
@@ -139,12 +158,12 @@ fn plane_residual(sim: &Similarity, src: &Samples, dst: &Samples, tree: &PointIn
 }
 
 /// How far apart `target` moved by `sim` and `template` lie: the RMS of the distances from
-/// each one's samples (at most `most`) to the nearest of the other's (the template's nearest
-/// `KEPT`), relative to the template's size.
-pub fn fit_distance(sim: &Similarity, template: &TriMesh, target: &TriMesh, most: usize) -> f64 {
-    let (src, dst) = (samples(target, most), samples(template, most));
+/// each one's samples to the nearest of the other's (the template's nearest `KEPT`), relative
+/// to the template's size.
+pub fn fit_distance(sim: &Similarity, template: &FitFrame, target: &FitFrame) -> f64 {
+    let (src, dst) = (&target.samples, &template.samples);
     let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
-    there_distance(sim, &src, &dst, &tree).hypot(back_distance(sim, &src, &dst, KEPT)) / frame(&dst.points).1
+    there_distance(sim, src, dst, &tree).hypot(back_distance(sim, src, dst, KEPT)) / template.rms
 }
 
 /// RMS distance from the samples `src` moved by `sim` to the nearest of `dst` (`tree` over them).
