@@ -67,8 +67,7 @@ function transfer({ templates, key, classes }) {
     transferKey = key;
   }
   withSpectrum(prepared, null, 'spectrum');
-  progress('transfer', 0.5);
-  const out = prepared.transfer_from(transferLibrary);
+  const out = prepared.transfer_from(transferLibrary, (i, n) => progress(`transfer: template ${i + 1} of ${n}`, i / n));
   postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: transferLibrary.len(), key });
 }
 
@@ -87,8 +86,7 @@ function labelFrame({ index, source }) {
   prepared = null;
   progress('reading', 0);
   prepared = prepare(source);
-  progress('labelling', 0.5);
-  const out = prepared.transfer_from(catalogueLibrary);
+  const out = prepared.transfer_from(catalogueLibrary, (i, n) => progress(`labelling: template ${i + 1} of ${n}`, i / n));
   postMessage({
     type: 'frame-labelled', index, key: fingerprintOf(prepared.summary()), labels: out.labels,
     uncertainFaces: uncertainMask(out.confidence), seedFaces: out.seedFaces, seedLabels: out.seedLabels,

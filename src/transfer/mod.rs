@@ -48,4 +48,4 @@ pub use transfer_confidence::transfer_confidence;
 pub use whole_lenses::whole_lenses;
 pub use whole_pieces::whole_pieces;
 pub use whole_piece_labels::{clear_whole_piece_labels, whole_piece_labels};
-pub use transfer_labels::{transfer_labels, Template, TransferTimings, Transferred};
+pub use transfer_labels::{transfer_labels, transfer_labels_with, Template, TransferTimings, Transferred};

@@ -53,6 +53,12 @@ const COPY_SEEDS: (usize, usize) = (30, 10);
 /// over the templates that draw it (`fuse_label_sums`). `fmap`
 /// seeds the default segmentation where the carried labels are clear (`carried_seeds`).
 pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmenter, rule: TransferRule) -> Result<Transferred, SegmentError> {
+    transfer_labels_with(templates, classes, target, rule, &mut |_, _| {})
+}
+
+/// `transfer_labels`, calling `progress(i, n)` before carrying from template i of n (0-based):
+/// each template's fit or map is most of the time, so a library's progress is counted in them.
+pub fn transfer_labels_with(templates: &[Template], classes: usize, target: &Segmenter, rule: TransferRule, progress: &mut dyn FnMut(usize, usize)) -> Result<Transferred, SegmentError> {
     if templates.is_empty() {
         return Err(SegmentError::NoTemplates);
     }
@@ -62,7 +68,8 @@ pub fn transfer_labels(templates: &[Template], classes: usize, target: &Segmente
     let mut carried = Vec::new();
     let target_lenses = if rule == TransferRule::Fmap { Vec::new() } else { lens_faces(&target.mesh) };
     let target_fit = (rule != TransferRule::Fmap).then(|| TargetFit::new(&target.mesh.welded.mesh, without_temples(target).as_ref()));
-    for t in templates {
+    for (i, t) in templates.iter().enumerate() {
+        progress(i, templates.len());
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {

@@ -1,5 +1,5 @@
 use super::segment_session::{js_error, SegmentSession};
-use crate::transfer::{transfer_labels, Template, TransferRule};
+use crate::transfer::{transfer_labels_with, Template, TransferRule};
 use wasm_bindgen::prelude::*;
 
 /// Labelled frames to transfer from, as the page's template library holds them: each a
@@ -42,10 +42,13 @@ impl SegmentSession {
     /// by the default rule (functional maps between the spectra; for frames in many pieces, a
     /// rigid alignment, lenses copied from lenses). Returns `{labels, confidence, seedFaces,
     /// seedLabels}`: #F labels and confidences in [0, 1], and the carried seeds a correction
-    /// segments from with the user's own.
-    pub fn transfer_from(&self, library: &TemplateLibrary) -> Result<JsValue, JsError> {
+    /// segments from with the user's own. `progress(i, n)` is called before template i of n.
+    pub fn transfer_from(&self, library: &TemplateLibrary, progress: &js_sys::Function) -> Result<JsValue, JsError> {
         let templates: Vec<Template> = library.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect();
-        let result = transfer_labels(&templates, library.classes, &self.segmenter, TransferRule::Auto).map_err(js_error)?;
+        let mut report = |i: usize, n: usize| {
+            let _ = progress.call2(&JsValue::NULL, &JsValue::from(i as u32), &JsValue::from(n as u32));
+        };
+        let result = transfer_labels_with(&templates, library.classes, &self.segmenter, TransferRule::Auto, &mut report).map_err(js_error)?;
         let seeds = &result.seeds;
         let out = js_sys::Object::new();
         let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);

@@ -305,8 +305,17 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   await page.getByRole('status').filter({ hasText: 'Removed the template' }).waitFor();
   assert.equal(await list.count(), 2);
   await throughLibraryFile(page, list);
+  // Every text the progress bar shows while labelling: it counts the templates carried from.
+  await page.evaluate(() => {
+    window.stages = [];
+    const stage = document.querySelector('#progress-stage');
+    const seen = (records) => records.forEach((r) => r.addedNodes.forEach((n) => window.stages.push(n.textContent)));
+    new MutationObserver(seen).observe(stage, { childList: true });
+  });
   await page.getByRole('button', { name: 'Label from templates' }).click();
   await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor({ timeout: 120000 });
+  const stages = await page.evaluate(() => window.stages);
+  for (const k of [1, 2]) assert.ok(stages.includes(`transfer: template ${k} of 2`), `progress shown: ${stages.join(' | ')}`);
   const truth = psbTruth(48);
   const transferred = agreement(await page.evaluate(() => window.lunette.seg()), truth);
   assert.ok(transferred >= 0.95, `front/temple of 48 from 41 and 42: ${transferred.toFixed(4)}`);

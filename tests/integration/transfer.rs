@@ -923,3 +923,20 @@ fn generated_in_pieces(style: lunette::generate::PiecesStyle) -> (lunette::mesh:
     let classes = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
     (mesh, classes)
 }
+
+/// The page's bar counts a library's templates: each is announced once, in order, before it is
+/// carried, and announcing them changes no label.
+#[test]
+fn a_transfer_reports_each_template_before_carrying_from_it() {
+    use lunette::generate::PiecesStyle;
+    let prepared = |style| {
+        let (mesh, classes) = generated_in_pieces(style);
+        (Segmenter::new(mesh, &Default::default()), classes)
+    };
+    let (a, b, (target, _)) = (prepared(PiecesStyle::Aviator), prepared(PiecesStyle::Round), prepared(PiecesStyle::Rimless));
+    let templates = [Template { segmenter: &a.0, labels: &a.1 }, Template { segmenter: &b.0, labels: &b.1 }];
+    let mut announced = Vec::new();
+    let reported = lunette::transfer::transfer_labels_with(&templates, 5, &target, TransferRule::Auto, &mut |i, n| announced.push((i, n))).unwrap();
+    assert_eq!(announced, [(0, 2), (1, 2)]);
+    assert_eq!(reported.labels, transfer_labels(&templates, 5, &target, TransferRule::Auto).unwrap().labels);
+}
