@@ -100,13 +100,9 @@ impl FitFrame {
     }
 }
 
-/// The similarity that brings `target` onto `template`, and its RMS point-to-plane residual
-/// relative to the template's size.
-pub fn align(template: &TriMesh, target: &TriMesh) -> (Similarity, f64) {
-    align_frames(&FitFrame::new(template, MAX_SAMPLES), &FitFrame::new(target, MAX_SAMPLES))
-}
-
-/// `align` from the frames' fit frames (`FitFrame::new` with at most `MAX_SAMPLES`, or fewer).
+/// The similarity that brings the target of fit frame `target` onto the template of fit frame
+/// `template` (each `FitFrame::new` with at most `MAX_SAMPLES`, or fewer), and its RMS
+/// point-to-plane residual relative to the template's size.
 pub fn align_frames(template: &FitFrame, target: &FitFrame) -> (Similarity, f64) {
     let (src, dst) = (&target.samples, &template.samples);
     let scale = template.rms / target.rms;

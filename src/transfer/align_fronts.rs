@@ -25,7 +25,7 @@ impl TargetFit {
 }
 
 /// The similarity that brings the target of `fit` onto `template`'s welded mesh, and its
-/// residual (`align`): of the fit of the whole frames and the fit of their fronts alone
+/// residual (`align_frames`): of the fit of the whole frames and the fit of their fronts alone
 /// (`without_temples`), the fronts' when it lays them near (`FRONTS_FIT`) and nearer than the
 /// whole fit does. Temples turn on their hinges and files hold them at any angle (PSB 46 and 47
 /// open flat), and the whole fit then lays one frame's temples on the other's front; where the

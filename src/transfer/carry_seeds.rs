@@ -49,7 +49,7 @@ impl std::str::FromStr for TransferRule {
 
 /// Seeds for `target` (welded face, label) from a labelled `template` (`labels`: #F of the
 /// template's welded faces), given `alignment` (the similarity bringing the target onto the
-/// template and its relative residual, from `align`): seeds are placed on the template as a
+/// template and its relative residual, from `align_fronts`): seeds are placed on the template as a
 /// careful user would (10 per label, 3 on borders) and carried across.
 pub fn transfer_seeds(template: &Segmenter, labels: &[u32], target: &Segmenter, alignment: (Similarity, f64), rule: TransferRule) -> Result<Vec<(usize, u32)>, SegmentError> {
     let (sim, residual) = alignment;

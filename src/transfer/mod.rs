@@ -27,7 +27,7 @@ mod whole_pieces;
 mod whole_piece_labels;
 mod write_template_set;
 
-pub use align::{align, align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
+pub use align::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
 pub use align_fronts::{align_fronts, without_temples, TargetFit};
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
 pub use arm_pieces::{arm_pieces, temple_piece_labels};

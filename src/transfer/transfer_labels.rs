@@ -263,7 +263,7 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 }
 
 /// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
-/// `align`: principal axes with a sign search, then ICP) has brought the target onto it. When
+/// `align_frames`: principal axes with a sign search, then ICP) has brought the target onto it. When
 /// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
 /// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
 /// width between frames. A target without lenses (a frame in one piece, open rims) takes no
