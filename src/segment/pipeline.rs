@@ -4,7 +4,7 @@ use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
 use crate::mesh::{lens_faces, mirror_pieces, LoadedMesh};
-use crate::correspond::SpectralBasis;
+use crate::correspond::{FitFrame, SpectralBasis};
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
 use std::sync::OnceLock;
@@ -50,6 +50,9 @@ pub struct Segmenter {
     lenses: OnceLock<Vec<bool>>,
     /// The frame's plane of symmetry, found when seeds are mirrored onto unseeded pieces.
     reflection: OnceLock<Reflection>,
+    /// The rigid fit's frames of the whole mesh and of its front, found when a transfer by
+    /// alignment first needs them.
+    fits: OnceLock<(FitFrame, Option<FitFrame>)>,
 }
 
 impl Segmenter {
@@ -62,7 +65,7 @@ impl Segmenter {
         let parts = face_parts(&mesh, file);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), lenses: OnceLock::new(), reflection: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), lenses: OnceLock::new(), reflection: OnceLock::new(), fits: OnceLock::new() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -114,6 +117,11 @@ impl Segmenter {
     /// `graph` as Dijkstra steps of plain surface length.
     pub fn surface_steps(&self) -> &CreaseSteps {
         self.surface_steps.get_or_init(|| CreaseSteps::new(&self.graph, 0.0))
+    }
+
+    /// The rigid fit's frames (whole mesh, front), made by `make` on first use.
+    pub fn fit_frames(&self, make: impl FnOnce(&Segmenter) -> (FitFrame, Option<FitFrame>)) -> &(FitFrame, Option<FitFrame>) {
+        self.fits.get_or_init(|| make(self))
     }
 
     /// The spectrum at unit area, as correspondence uses it.

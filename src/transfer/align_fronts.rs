@@ -1,4 +1,4 @@
-use super::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
+use crate::correspond::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
 use crate::mesh::{folded_temple_pieces, temple_pieces, TriMesh};
 use crate::segment::Segmenter;
 
@@ -10,34 +10,27 @@ const FRONTS_FIT: f64 = 0.25;
 /// fit's: the second fit costs the transfer a quarter as much.
 const FRONT_SAMPLES: usize = 1000;
 
-/// A target's fit frames, found once for every template: of the whole frame and of its front
-/// alone (`without_temples`).
-pub struct TargetFit {
-    whole: FitFrame,
-    front: Option<FitFrame>,
-}
-
-impl TargetFit {
-    /// The fit frames of `target` (a welded mesh) and of `front`, its `without_temples`.
-    pub fn new(target: &TriMesh, front: Option<&TriMesh>) -> Self {
-        TargetFit { whole: FitFrame::new(target, MAX_SAMPLES), front: front.map(|f| FitFrame::new(f, FRONT_SAMPLES)) }
-    }
-}
-
-/// The similarity that brings the target of `fit` onto `template`'s welded mesh, and its
-/// residual (`align_frames`): of the fit of the whole frames and the fit of their fronts alone
+/// The similarity that brings `target`'s welded mesh onto `template`'s, and its residual
+/// (`align_frames`): of the fit of the whole frames and the fit of their fronts alone
 /// (`without_temples`), the fronts' when it lays them near (`FRONTS_FIT`) and nearer than the
 /// whole fit does. Temples turn on their hinges and files hold them at any angle (PSB 46 and 47
 /// open flat), and the whole fit then lays one frame's temples on the other's front; where the
 /// poses agree, the temples tell front from back, which a front alone barely does.
-pub fn align_fronts(template: &Segmenter, fit: &TargetFit) -> (Similarity, f64) {
-    let whole = align_frames(&FitFrame::new(&template.mesh.welded.mesh, MAX_SAMPLES), &fit.whole);
-    let (Some(front_s), Some(front_t)) = (without_temples(template), fit.front.as_ref()) else { return whole };
-    let front_s = FitFrame::new(&front_s, FRONT_SAMPLES);
-    let fronts = align_frames(&front_s, front_t);
-    let distance = |sim: &Similarity| fit_distance(sim, &front_s, front_t);
+pub fn align_fronts(template: &Segmenter, target: &Segmenter) -> (Similarity, f64) {
+    let ((whole_s, front_s), (whole_t, front_t)) = (fit_frames(template), fit_frames(target));
+    let whole = align_frames(whole_s, whole_t);
+    let (Some(front_s), Some(front_t)) = (front_s, front_t) else { return whole };
+    let fronts = align_frames(front_s, front_t);
+    let distance = |sim: &Similarity| fit_distance(sim, front_s, front_t);
     let near = distance(&fronts.0);
     if near <= FRONTS_FIT && near < distance(&whole.0) { fronts } else { whole }
+}
+
+/// The fit frames of `s`'s whole welded mesh and of its front alone (`without_temples`), found
+/// once per frame: a library's template meets every frame of a catalogue, and a target every
+/// template.
+fn fit_frames(s: &Segmenter) -> &(FitFrame, Option<FitFrame>) {
+    s.fit_frames(|s| (FitFrame::new(&s.mesh.welded.mesh, MAX_SAMPLES), without_temples(s).map(|f| FitFrame::new(&f, FRONT_SAMPLES))))
 }
 
 /// The faces of `s`'s welded mesh (#V×3 positions kept) but those of its pieces shaped as

@@ -1,7 +1,6 @@
 //! Labels carried from labelled templates to a new frame: through the spectra (the default),
 //! or after a rigid alignment; the carried seeds and each face's confidence.
 
-mod align;
 mod align_fronts;
 mod arm_parts;
 mod arm_pieces;
@@ -9,7 +8,6 @@ mod carried_seeds;
 mod carry_seeds;
 mod frame_arms;
 mod fuse_label_sums;
-mod mirror_axis;
 mod lens_holders;
 mod neck_cut;
 mod read_template_set;
@@ -27,8 +25,8 @@ mod whole_pieces;
 mod whole_piece_labels;
 mod write_template_set;
 
-pub use align::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
-pub use align_fronts::{align_fronts, without_temples, TargetFit};
+pub use crate::correspond::Similarity;
+pub use align_fronts::align_fronts;
 pub use arm_parts::{arm_parts, merge_arm_parts, place_arms, ArmPart};
 pub use arm_pieces::{arm_pieces, temple_piece_labels};
 pub use carried_seeds::carried_seeds;

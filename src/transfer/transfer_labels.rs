@@ -1,4 +1,4 @@
-use super::{drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, without_temples, place_necks, TargetFit, transfer_confidence, transfer_seeds, Similarity, TransferRule};
+use super::{drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
 use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -67,13 +67,12 @@ pub fn transfer_labels_with(templates: &[Template], classes: usize, target: &Seg
     let mut p = DMatrix::zeros(target.areas.len(), classes);
     let mut carried = Vec::new();
     let target_lenses = if rule == TransferRule::Fmap { Vec::new() } else { lens_faces(&target.mesh) };
-    let target_fit = (rule != TransferRule::Fmap).then(|| TargetFit::new(&target.mesh.welded.mesh, without_temples(target).as_ref()));
     for (i, t) in templates.iter().enumerate() {
         progress(i, templates.len());
         p += match rule {
             TransferRule::Fmap => spectral_distribution(t, classes, target)?,
             _ => {
-                let alignment = align_fronts(t.segmenter, target_fit.as_ref().expect("found for every rule but fmap"));
+                let alignment = align_fronts(t.segmenter, target);
                 if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
