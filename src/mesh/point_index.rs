@@ -9,10 +9,11 @@ pub struct PointIndex {
 }
 
 impl PointIndex {
-    /// Indexes #N×3 `points` (N < 2³²); queries answer indices into them.
+    /// Indexes #N×3 `points`; queries answer indices into them. The tree's indices are u32, as
+    /// a mesh's are: points past the 2³²−1st, which no mesh can have, are left out.
     pub fn new(points: &[[f64; 3]]) -> Self {
-        let tree = ImmutableKdTree::new_from_slice(points).expect("a mesh's points number fewer than 2^32");
-        PointIndex { tree }
+        let indexed = &points[..points.len().min(u32::MAX as usize)];
+        PointIndex { tree: ImmutableKdTree::new_from_slice(indexed).unwrap_or_default() }
     }
 
     /// The index of the point nearest to `p` (0 for an empty set).
