@@ -884,9 +884,7 @@ fn a_rimless_templates_front_of_short_pieces_is_still_a_front() {
     let (mesh, labels) = generated_in_pieces(PiecesStyle::Rimless);
     let template = Segmenter::new(mesh, &Default::default());
     for (name, (c, truth)) in [("sport-b307", sport_b307()), ("plastic sunglasses", plastic_sunglasses())] {
-        let got = transfer_labels(&[Template { segmenter: &template, labels: &labels }], 5, &c, TransferRule::Auto).unwrap();
-        let accuracy = area_accuracy(&got.labels, &truth, &c.areas);
-        eprintln!("rimless → {name}: {accuracy:.4}");
+        let accuracy = rule_accuracy(&template, &labels, &c, &truth, TransferRule::Auto);
         assert!(accuracy >= 0.97, "rimless → {name}: {accuracy:.4}");
     }
 }
