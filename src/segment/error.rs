@@ -12,6 +12,8 @@ pub enum SegmentError {
     LabelCount(usize),
     #[error("no template to transfer from")]
     NoTemplates,
+    #[error("labels carried from templates {carried:?} cannot finish a transfer from {templates} templates: every template must be carried once, by one rule, onto this mesh")]
+    CarriedPart { carried: std::ops::Range<usize>, templates: usize },
     #[error("no seeds: click at least one face of each part")]
     NoSeeds,
     #[error("seeds file: {0}")]

@@ -119,6 +119,11 @@ impl Segmenter {
         self.surface_steps.get_or_init(|| CreaseSteps::new(&self.graph, 0.0))
     }
 
+    /// #F flags: the faces of lenses (`lens_faces`), found on first use.
+    pub fn lenses(&self) -> &[bool] {
+        self.lenses.get_or_init(|| lens_faces(&self.mesh))
+    }
+
     /// The rigid fit's frames (whole mesh, front), made by `make` on first use.
     pub fn fit_frames(&self, make: impl FnOnce(&Segmenter) -> (FitFrame, Option<FitFrame>)) -> &(FitFrame, Option<FitFrame>) {
         self.fits.get_or_init(|| make(self))
@@ -229,7 +234,7 @@ impl Segmenter {
     fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
         let mut p = random_walk(&self.graph, fixed, classes)?;
         let mirrors = || self.mirrors.get_or_init(|| mirror_pieces(&self.mesh, &self.areas)).clone();
-        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: self.lenses.get_or_init(|| lens_faces(&self.mesh)).clone() });
+        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: self.lenses().to_vec() });
         let mut labels = argmax(&p);
         shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
         merge_seedless_regions(&self.graph, &mut labels, fixed);

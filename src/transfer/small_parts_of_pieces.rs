@@ -1,4 +1,3 @@
-use crate::mesh::lens_faces;
 use crate::segment::Segmenter;
 use nalgebra::DMatrix;
 
@@ -14,7 +13,7 @@ pub(super) const SMALL_PART: f64 = 0.25;
 /// many files weld to their rims): (rim, bridge) on a one-piece front. Making such a piece
 /// whole would wipe the small part out.
 pub fn small_parts_of_pieces(s: &Segmenter, labels: &[u32], classes: usize) -> DMatrix<bool> {
-    let held = piece_label_areas(s, &lens_faces(&s.mesh), labels, classes);
+    let held = piece_label_areas(s, s.lenses(), labels, classes);
     let mut small = DMatrix::from_element(classes, classes, false);
     for piece in held.row_iter() {
         let total = piece.sum();

@@ -1,8 +1,7 @@
-use super::{drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, lens_holders, place_frame_arms, see_through_lens_labels, align_fronts, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, transfer_seeds, Similarity, TransferRule};
-use crate::mesh::{lens_faces, mirror_pieces, PointIndex};
+use super::{carry_part, CarriedPart, drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, place_frame_arms, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, TransferRule};
+use crate::mesh::mirror_pieces;
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
-use crate::correspond::{face_label_distribution, spectral_point_map, strided, vertex_label_distribution, PointMapOptions};
 use nalgebra::DMatrix;
 use web_time::Instant;
 
@@ -38,9 +37,6 @@ pub struct TransferTimings {
     pub confidence: f64,
 }
 
-/// At most this many target vertices go through the point map.
-const MAPPED_TARGET_VERTICES: usize = 6000;
-
 /// Seeds placed per label from the carried labels: twice what a careful user places, which a
 /// one-template transfer gains by (docs/transfer.md, "Seeds per label").
 const SEEDS_PER_LABEL: usize = 20;
@@ -62,28 +58,31 @@ pub fn transfer_labels_with(templates: &[Template], classes: usize, target: &Seg
     if templates.is_empty() {
         return Err(SegmentError::NoTemplates);
     }
-    let rule = rule.resolve(templates, target);
     let start = Instant::now();
-    let mut p = DMatrix::zeros(target.areas.len(), classes);
-    let mut carried = Vec::new();
-    let target_lenses = if rule == TransferRule::Fmap { Vec::new() } else { lens_faces(&target.mesh) };
-    for (i, t) in templates.iter().enumerate() {
-        progress(i, templates.len());
-        p += match rule {
-            TransferRule::Fmap => spectral_distribution(t, classes, target)?,
-            _ => {
-                let alignment = align_fronts(t.segmenter, target);
-                if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
-                    carried.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
-                }
-                aligned_distribution(t, classes, target, &target_lenses, &alignment.0)
-            }
-        };
+    let rule = rule.resolve(templates, target);
+    let n = templates.len();
+    let carried = carry_part(templates, 0, classes, target, rule, &mut |i| progress(i, n))?;
+    let carrying = start.elapsed().as_secs_f64();
+    let mut out = transfer_labels_carried(templates, classes, target, carried)?;
+    out.timings.carry += carrying;
+    Ok(out)
+}
+
+/// Labels for `target` from what all of `templates` carried onto it (`carried`: `carry_part`'s
+/// parts joined, covering the library), fused per face as `transfer_labels` does.
+pub fn transfer_labels_carried(templates: &[Template], classes: usize, target: &Segmenter, carried: CarriedPart) -> Result<Transferred, SegmentError> {
+    if templates.is_empty() {
+        return Err(SegmentError::NoTemplates);
     }
+    if carried.templates != (0..templates.len()) || carried.sums.shape() != (target.areas.len(), classes) {
+        return Err(SegmentError::CarriedPart { carried: carried.templates, templates: templates.len() });
+    }
+    let CarriedPart { rule, sums: mut p, seeds: carried, .. } = carried;
+    let start = Instant::now();
     fuse_label_sums(&mut p, &drawn_labels(templates.iter().map(|t| t.labels), classes), templates.len());
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
-    let lenses = if rigid { target_lenses } else { Vec::new() };
+    let lenses = if rigid { target.lenses().to_vec() } else { Vec::new() };
     if rigid {
         drop_small_piece_labels(target, &lenses, &small_piece_labels(templates, classes), &mut p);
     }
@@ -216,7 +215,7 @@ impl TransferRule {
     /// blurs where a lens is welded to its rim; `aligned` otherwise (docs/transfer.md).
     pub fn resolve(self, templates: &[Template], target: &Segmenter) -> TransferRule {
         let one_piece = |s: &Segmenter| largest_piece_share(s) >= ONE_PIECE_SHARE;
-        let marks_lenses = |s: &Segmenter| lens_faces(&s.mesh).contains(&true);
+        let marks_lenses = |s: &Segmenter| s.lenses().contains(&true);
         let all = |test: &dyn Fn(&Segmenter) -> bool| test(target) && templates.iter().all(|t| test(t.segmenter));
         match self {
             TransferRule::Auto if all(&one_piece) => TransferRule::Fmap,
@@ -241,55 +240,4 @@ fn largest_piece_share(s: &Segmenter) -> f64 {
         area[piece] += s.areas[f];
     }
     area.iter().copied().fold(0.0, f64::max) / area.iter().sum::<f64>().max(f64::MIN_POSITIVE)
-}
-
-/// #Ft×K: each target face takes the label distribution of the template vertices its own
-/// vertices map to through the spectra.
-fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Result<DMatrix<f64>, SegmentError> {
-    let positions = &target.mesh.welded.mesh.positions;
-    let rows = strided(positions.len(), MAPPED_TARGET_VERTICES);
-    let tree = PointIndex::new(&rows.iter().map(|&v| positions[v]).collect::<Vec<_>>());
-    let per_vertex = vertex_label_distribution(&t.segmenter.mesh.welded.mesh, t.labels, classes);
-    let maps = spectral_point_map(t.segmenter.basis()?, target.basis()?, &rows, &PointMapOptions::default());
-    let mut p = DMatrix::zeros(target.areas.len(), classes);
-    for (mapped, _) in &maps {
-        // The carried labels only place seeds and weigh confidence, so on a large target the
-        // vertices between the mapped ones borrow the map of the nearest.
-        let pull: Vec<usize> = positions.iter().map(|&q| mapped[tree.nearest(q)]).collect();
-        p += face_label_distribution(&target.mesh.welded.mesh, &pull, &per_vertex);
-    }
-    Ok(p / maps.len().max(1) as f64)
-}
-
-/// #Ft×K one-hot: the label of the template face nearest each target face once `sim` (from
-/// `align_frames`: principal axes with a sign search, then ICP) has brought the target onto it. When
-/// both frames have lenses (`lens_faces`; the target's: `target_lenses`, #Ft), each face looks
-/// among the template's faces of its own kind: a lens sits inside its rim, and rims differ in
-/// width between frames. A target without lenses (a frame in one piece, open rims) takes no
-/// label of the lenses its template's file draws see-through (`lens_labels`; docs/transfer.md,
-/// 2026-12-20): a face nearest such a lens takes the label holding it (`lens_holders`: the
-/// rim, not the nose pad behind it), any other the label of the nearest face of another label.
-fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
-    let centroids = t.segmenter.mesh.welded.mesh.centroids();
-    let (kind_s, kind_t) = (lens_faces(&t.segmenter.mesh), target_lenses);
-    let split = kind_s.contains(&true) && kind_t.contains(&true);
-    let lens_label = see_through_lens_labels(t.segmenter, t.labels, &kind_s, classes);
-    let holders = if split { vec![None; classes] } else { lens_holders(t.segmenter, t.labels, &lens_label, classes) };
-    let candidate = |f: usize, k: bool| if split { kind_s[f] == k } else { !lens_label[t.labels[f] as usize] };
-    let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| candidate(f, k)).collect() };
-    // Without split kinds, the second list is every face, to find those nearest a lens.
-    let every = || if lens_label.contains(&true) { (0..centroids.len()).collect() } else { Vec::new() };
-    let faces = if split { [of_kind(false), of_kind(true)] } else { [of_kind(false), every()] };
-    // A template held wholly by lens labels leaves nothing else to look among.
-    let faces = if faces[0].is_empty() { [(0..centroids.len()).collect(), Vec::new()] } else { faces };
-    let trees = faces.each_ref().map(|fs| PointIndex::new(&fs.iter().map(|&f| centroids[f]).collect::<Vec<_>>()));
-    let mut p = DMatrix::zeros(target.areas.len(), classes);
-    for (f, c) in target.mesh.welded.mesh.centroids().into_iter().enumerate() {
-        let q = sim.apply(c);
-        let held = (!split && !faces[1].is_empty()).then(|| holders[t.labels[faces[1][trees[1].nearest(q)]] as usize]).flatten();
-        let k = (split && kind_t[f]) as usize;
-        let label = held.unwrap_or_else(|| t.labels[faces[k][trees[k].nearest(q)]]);
-        p[(f, label as usize)] = 1.0;
-    }
-    p
 }

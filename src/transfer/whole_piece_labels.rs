@@ -1,6 +1,5 @@
 use super::small_parts_of_pieces::{piece_label_areas, PRESENT, SMALL_PART};
 use super::transfer_labels::ONE_PIECE_SHARE;
-use crate::mesh::lens_faces;
 use crate::segment::Segmenter;
 use nalgebra::DMatrix;
 
@@ -9,7 +8,7 @@ use nalgebra::DMatrix;
 /// nose pads, screws, hinges). A label it does not hold counts as such: it says nothing
 /// against another template's.
 pub fn whole_piece_labels(s: &Segmenter, labels: &[u32], classes: usize) -> Vec<bool> {
-    let lens = lens_faces(&s.mesh);
+    let lens = s.lenses();
     let held = piece_label_areas(s, &lens, labels, classes);
     (0..classes)
         .map(|l| {

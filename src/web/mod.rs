@@ -2,6 +2,7 @@
 //! and core errors into JS `Error` messages.
 
 mod archive;
+mod carried_share;
 mod cli;
 mod mesh;
 mod segment_session;
@@ -10,6 +11,7 @@ mod templates;
 mod view;
 
 pub use archive::zip_files;
+pub use carried_share::CarriedShare;
 pub use cli::run_cli;
 pub use mesh::{open_mesh, sample_frame, MeshHandle};
 pub use segment_session::SegmentSession;

@@ -1,5 +1,5 @@
 use super::segment_session::{js_error, SegmentSession};
-use crate::transfer::{transfer_labels_with, Template, TransferRule};
+use crate::transfer::{transfer_labels_with, Template, TransferRule, Transferred};
 use wasm_bindgen::prelude::*;
 
 /// Labelled frames to transfer from, as the page's template library holds them: each a
@@ -36,6 +36,16 @@ impl TemplateLibrary {
     }
 }
 
+impl TemplateLibrary {
+    pub(super) fn templates(&self) -> Vec<Template<'_>> {
+        self.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect()
+    }
+
+    pub(super) fn classes(&self) -> usize {
+        self.classes
+    }
+}
+
 #[wasm_bindgen]
 impl SegmentSession {
     /// Labels this mesh from every template of `library`, their carried labels fused per face,
@@ -44,18 +54,22 @@ impl SegmentSession {
     /// seedLabels}`: #F labels and confidences in [0, 1], and the carried seeds a correction
     /// segments from with the user's own. `progress(i, n)` is called before template i of n.
     pub fn transfer_from(&self, library: &TemplateLibrary, progress: &js_sys::Function) -> Result<JsValue, JsError> {
-        let templates: Vec<Template> = library.templates.iter().map(|(s, labels)| Template { segmenter: &s.segmenter, labels }).collect();
         let mut report = |i: usize, n: usize| {
             let _ = progress.call2(&JsValue::NULL, &JsValue::from(i as u32), &JsValue::from(n as u32));
         };
-        let result = transfer_labels_with(&templates, library.classes, &self.segmenter, TransferRule::Auto, &mut report).map_err(js_error)?;
-        let seeds = &result.seeds;
-        let out = js_sys::Object::new();
-        let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
-        let _ = set("labels", js_sys::Uint32Array::from(result.labels.as_slice()).into());
-        let _ = set("confidence", js_sys::Float64Array::from(result.confidence.as_slice()).into());
-        let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
-        let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
-        Ok(out.into())
+        let result = transfer_labels_with(&library.templates(), library.classes, &self.segmenter, TransferRule::Auto, &mut report).map_err(js_error)?;
+        Ok(transferred_js(&result))
     }
+}
+
+/// `{labels, confidence, seedFaces, seedLabels}` of a transfer, as typed arrays.
+pub(super) fn transferred_js(result: &Transferred) -> JsValue {
+    let seeds = &result.seeds;
+    let out = js_sys::Object::new();
+    let set = |k: &str, v: JsValue| js_sys::Reflect::set(&out, &k.into(), &v);
+    let _ = set("labels", js_sys::Uint32Array::from(result.labels.as_slice()).into());
+    let _ = set("confidence", js_sys::Float64Array::from(result.confidence.as_slice()).into());
+    let _ = set("seedFaces", js_sys::Uint32Array::from(seeds.iter().map(|s| s.0 as u32).collect::<Vec<_>>().as_slice()).into());
+    let _ = set("seedLabels", js_sys::Uint32Array::from(seeds.iter().map(|s| s.1).collect::<Vec<_>>().as_slice()).into());
+    out.into()
 }

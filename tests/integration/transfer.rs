@@ -938,3 +938,28 @@ fn a_transfer_reports_each_template_before_carrying_from_it() {
     assert_eq!(announced, [(0, 2), (1, 2)]);
     assert_eq!(reported.labels, transfer_labels(&templates, 5, &target, TransferRule::Auto).unwrap().labels);
 }
+
+#[test]
+fn a_library_carried_in_shares_labels_as_it_does_whole() {
+    use lunette::generate::PiecesStyle;
+    use lunette::transfer::{carry_part, transfer_labels_carried};
+    let prepared = |style| {
+        let (mesh, classes) = generated_in_pieces(style);
+        (Segmenter::new(mesh, &Default::default()), classes)
+    };
+    let (a, b, (target, _)) = (prepared(PiecesStyle::Aviator), prepared(PiecesStyle::Browline), prepared(PiecesStyle::Round));
+    let templates = [Template { segmenter: &a.0, labels: &a.1 }, Template { segmenter: &b.0, labels: &b.1 }];
+    let rule = TransferRule::Auto.resolve(&templates, &target);
+    let mut announced = Vec::new();
+    let first = carry_part(&templates[..1], 0, 5, &target, rule, &mut |i| announced.push(i)).unwrap();
+    // The second share as another worker carries it: its own library holds that template only.
+    let second = carry_part(&templates[1..], 1, 5, &target, rule, &mut |i| announced.push(i)).unwrap();
+    assert_eq!(announced, [0, 1]);
+    assert!(second.clone().join(first.clone()).is_none(), "shares join in the library's order");
+    let short = transfer_labels_carried(&templates, 5, &target, first.clone());
+    assert!(matches!(short, Err(lunette::segment::SegmentError::CarriedPart { .. })), "half a library cannot finish a transfer");
+    let shared = transfer_labels_carried(&templates, 5, &target, first.join(second).unwrap()).unwrap();
+    let whole = transfer_labels(&templates, 5, &target, TransferRule::Auto).unwrap();
+    assert_eq!(shared.labels, whole.labels);
+    assert_eq!(shared.confidence, whole.confidence);
+}
