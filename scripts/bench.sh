@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The benchmarks: the spectrum (native, wasm in Node, scipy's ARPACK), the pipeline, the page,
-# a catalogue of frames labelled in one call, and a library of twelve templates.
+# a catalogue of frames labelled in one call, and a library of twelve templates (natively, in
+# wasm and in the page).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -18,3 +19,4 @@ node bench/segment.mjs
 node bench/page.mjs
 node bench/catalogue.mjs
 node bench/library.mjs
+node bench/page-library.mjs

@@ -5,6 +5,7 @@ import * as store from './store.js';
 import * as templates from './templates-panel.js';
 import { GREY, labelColour, colourOf } from './colours.js';
 import { SpectrumJob } from './spectrum.js';
+import { CarryHelper } from './carry-helper.js';
 import * as pieces from './pieces.js';
 import { wireCanvas } from './canvas.js';
 import * as catalogue from './catalogue.js';
@@ -35,6 +36,8 @@ const state = {
   catalogue: { frames: [], current: -1 }, labelling: null, catalogueFaults: {},
   // A library file being imported ({cancel(), done()}); the template ids the worker holds prepared.
   importing: null, workerTemplates: null,
+  // The second worker of "Label from templates", and the templates started so far.
+  helper: new CarryHelper(), carrying: null, oneTransferWorker: false, helperFault: false, transferWorkers: 0,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -200,11 +203,15 @@ function setProgress(stage, fraction) {
 
 function startWorker() {
   state.worker?.terminate();
+  // A share for the stopped worker's transfer would only delay the next one.
+  if (state.helper.busy) state.helper.stop();
   state.workerTemplates = null;
   state.workerReady = false;
   state.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   state.worker.onmessage = ({ data }) => {
     if (data.type === 'progress') setProgress(data.stage, data.fraction);
+    else if (data.type === 'carrying') templates.showCarrying(data.template, data.of);
+    else if (data.type === 'transfer-rule') state.helper.carry(data.request, data.rule);
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
     else if (data.type === 'labels') {
       state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
@@ -511,6 +518,12 @@ window.lunette = {
   lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */
   exhaustWorkerMemory: () => state.worker.postMessage({ type: 'exhaust-memory' }),
+  /** How many workers the last "Label from templates" carried templates on. */
+  transferWorkers: () => state.transferWorkers,
+  /** Whether "Label from templates" may use a second worker (the bench compares both). */
+  shareTransfer: (on) => { state.oneTransferWorker = !on; },
+  /** The next "Label from templates" runs its second worker out of memory. */
+  exhaustHelperMemory: () => { state.helperFault = true; },
   /** The next "Label all" runs frame `name`'s worker out of memory `times` times first. */
   exhaustCatalogueWorker: (name, times) => { state.catalogueFaults = { ...state.catalogueFaults, [name]: times }; },
   /** Milliseconds per orbit step and redraw, over `n` frames (ends with a GPU readback). */

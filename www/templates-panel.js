@@ -3,6 +3,7 @@
 // page gives it what it shares (`connect`): its state and the helpers that talk and download.
 import * as library from './templates.js';
 import { exportLibrary, importLibrary } from './library-file.js';
+import { helperFrom } from './carry-helper.js';
 
 const $ = (selector) => document.querySelector(selector);
 let state, say, warn, setProgress, download, awaitSpectrum;
@@ -66,13 +67,40 @@ export async function labelFromTemplates() {
   if (request !== state.requests) return;
   state.transferNames = [...entries[0].labels];
   setProgress('templates', 0);
-  // The worker keeps the templates of its last transfer prepared: they are sent only when the
-  // library changed since, or the worker is new.
+  // The workers keep the templates of their last transfer prepared: they are sent only when
+  // the library changed since, or the worker is new.
   const key = entries.map((e) => e.id).join(' ');
-  const templates = state.workerTemplates === key ? null : await library.loadAll();
+  const first = state.oneTransferWorker ? 0 : helperFrom(entries.length);
+  const helper = state.helper;
+  const workerHolds = state.workerTemplates === key;
+  const needed = !workerHolds || (first > 0 && !helper.holds(key));
+  const templates = needed ? await library.loadAll() : null;
   if (request !== state.requests) return;
+  const classes = entries[0].labels.length;
+  state.carrying = new Set();
+  state.transferWorkers = first > 0 ? 2 : 1;
   state.workerTemplates = null;
-  state.worker.postMessage({ type: 'transfer', templates, key, classes: entries[0].labels.length });
+  state.worker.postMessage({ type: 'transfer', templates: workerHolds ? null : templates, key, classes, helperFrom: first, request });
+  if (first > 0) {
+    const exhaust = state.helperFault;
+    state.helperFault = false;
+    helper.start({
+      request, source: state.source, spectrum: state.spectrum.result, key, classes, first, total: entries.length,
+      templates: helper.holds(key) ? null : templates.slice(first), exhaust,
+    }, {
+      carrying: showCarrying,
+      share: (share) => state.worker.postMessage({ ...share, type: 'carried-share' }, [share.sums.buffer]),
+      failed: () => state.worker.postMessage({ type: 'carry-rest', request }),
+    });
+  }
+}
+
+/** The bar while templates are carried: how many of the library's have been started, by
+ *  either worker. */
+export function showCarrying(template, of) {
+  state.carrying?.add(template);
+  const started = state.carrying?.size ?? template + 1;
+  setProgress(`transfer: template ${started} of ${of}`, (started - 1) / of);
 }
 
 /** "Export library": the library's templates as one file, downloaded. */

@@ -8,9 +8,13 @@
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker) |
 // {type: 'export-library', templates, labels} | {type: 'import-library', bytes} (a library file's).
-// Messages out: progress, ready, spectrum, labels, transferred, frame-labelled, library-file,
-// library-template, library-imported, error.
-import init, { SegmentSession, TemplateLibrary, TemplateSetFile, exhaust_memory } from './pkg/lunette.js';
+// "Label from templates" on two workers: 'transfer' with helperFrom (the first template the
+// helper carries) posts transfer-rule, then waits for {type: 'carried-share', ...} (the helper's,
+// forwarded) or {type: 'carry-rest'} (the helper failed); the helper gets {type: 'prepare-share',
+// source, spectrum, templates, key, classes, first, total} then {type: 'carry-share', rule}.
+// Messages out: progress, carrying, ready, spectrum, labels, transfer-rule, transferred,
+// carried-share, frame-labelled, library-file, library-template, library-imported, error.
+import init, { CarriedShare, SegmentSession, TemplateLibrary, TemplateSetFile, exhaust_memory } from './pkg/lunette.js';
 import { fingerprintOf } from './store.js';
 import { uncertainMask, uncertainPercent } from './confidence.js';
 
@@ -56,7 +60,7 @@ function templateLibrary(templates, classes) {
 let transferLibrary = null;
 let transferKey = null;
 
-function transfer({ templates, key, classes }) {
+function transfer({ templates, key, classes, helperFrom, request }) {
   if (!prepared) throw new Error('the mesh is still being prepared');
   if (!templates && key !== transferKey) throw new Error('the templates are no longer prepared: label from them again');
   if (templates) {
@@ -67,8 +71,78 @@ function transfer({ templates, key, classes }) {
     transferKey = key;
   }
   withSpectrum(prepared, null, 'spectrum');
-  const out = prepared.transfer_from(transferLibrary, (i, n) => progress(`transfer: template ${i + 1} of ${n}`, i / n));
+  const n = transferLibrary.len();
+  const announce = (i) => postMessage({ type: 'carrying', template: i, of: n });
+  if (!(helperFrom > 0 && helperFrom < n)) {
+    postTransferred(prepared.transfer_from(transferLibrary, announce), key);
+    return;
+  }
+  const rule = prepared.transfer_rule(transferLibrary);
+  postMessage({ type: 'transfer-rule', rule, request });
+  pending?.own.free();
+  pending = null;
+  const own = prepared.carry_share(transferLibrary, 0, helperFrom, 0, rule, announce);
+  pending = { request, key, rule, first: helperFrom, own, other: null };
+  finishShared();
+}
+
+function postTransferred(out, key) {
   postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: transferLibrary.len(), key });
+}
+
+/** "Label from templates" on two workers: this one's share of the library, kept until the
+ *  helper's share arrives (or, if the helper failed, until this worker has carried it too). */
+let pending = null;
+
+function carriedShare({ request, first, count, rule, classes, sums }) {
+  if (pending?.request !== request) return;
+  pending.other = new CarriedShare(first, count, rule, classes, sums);
+  finishShared();
+}
+
+function carryRest({ request }) {
+  if (pending?.request !== request) return;
+  const n = transferLibrary.len();
+  pending.other = prepared.carry_share(transferLibrary, pending.first, n, 0, pending.rule, (i) => postMessage({ type: 'carrying', template: i, of: n }));
+  finishShared();
+}
+
+function finishShared() {
+  if (!pending?.own || !pending.other) return;
+  const { own, other, key } = pending;
+  pending = null;
+  postTransferred(prepared.transfer_carried(transferLibrary, own.join(other)), key);
+}
+
+/** The helper's side: the open frame and the library's templates from `first` on, prepared
+ *  while the segmentation worker prepares its own; carried once that worker names the rule. */
+let helper = { key: null, library: null, mesh: null, request: null, first: 0, total: 0, classes: 0 };
+
+function prepareShare({ request, source, spectrum, templates, key, classes, first, total, exhaust }) {
+  if (exhaust) exhaust_memory();
+  helper.mesh?.free();
+  helper.mesh = null;
+  helper.request = null;
+  if (templates) {
+    helper.library?.free();
+    helper.library = null;
+    helper.key = null;
+    helper.library = templateLibrary(templates, classes);
+    helper.key = key;
+  }
+  if (key !== helper.key) throw new Error('the helper lost its templates');
+  helper.mesh = withSpectrum(prepare(source), spectrum, 'spectrum');
+  Object.assign(helper, { request, first, total, classes });
+}
+
+function carryShare({ request, rule }) {
+  if (helper.request !== request) return;
+  const announce = (i) => postMessage({ type: 'carrying', template: i, of: helper.total, request });
+  const share = helper.mesh.carry_share(helper.library, 0, helper.library.len(), helper.first, rule, announce);
+  const sums = Float64Array.from(share.sums());
+  const message = { type: 'carried-share', request, first: share.first(), count: share.count(), rule: share.rule(), classes: helper.classes, sums };
+  share.free();
+  postMessage(message, [sums.buffer]);
 }
 
 /** The catalogue's templates, prepared once for every frame it labels. */
@@ -156,6 +230,10 @@ self.onmessage = async ({ data }) => {
     else if (data.type === 'set-spectrum') {
       if (prepared && !prepared.has_spectrum()) prepared.set_spectrum(data.values, data.vectors);
     } else if (data.type === 'transfer') transfer(data);
+    else if (data.type === 'carried-share') carriedShare(data);
+    else if (data.type === 'carry-rest') carryRest(data);
+    else if (data.type === 'prepare-share') prepareShare(data);
+    else if (data.type === 'carry-share') carryShare(data);
     else if (data.type === 'segment') segment(data);
     else if (data.type === 'exhaust-memory') exhaust_memory();
     else if (data.type === 'catalogue-templates') catalogueTemplates(data);

@@ -62,15 +62,17 @@ impl SegmentSession {
         Ok(TransferRule::Auto.resolve(&library.templates(), &self.segmenter).name().to_string())
     }
 
-    /// Carries the first `take` templates of `library` onto this mesh by `rule`, naming them
-    /// the library's templates from `first` on; `progress(i)` before template i.
-    pub fn carry_share(&self, library: &TemplateLibrary, take: usize, first: usize, rule: &str, progress: &js_sys::Function) -> Result<CarriedShare, JsError> {
+    /// Carries templates `from` to `to` of `library` onto this mesh by `rule`, as the templates
+    /// `offset + from` to `offset + to` of the whole library (a helper's library holds its share
+    /// only); `progress(i)` before the whole library's template i.
+    pub fn carry_share(&self, library: &TemplateLibrary, from: usize, to: usize, offset: usize, rule: &str, progress: &js_sys::Function) -> Result<CarriedShare, JsError> {
         let rule: TransferRule = rule.parse().map_err(|e: String| JsError::new(&e))?;
         let templates = library.templates();
+        let (from, to) = (from.min(templates.len()), to.min(templates.len()));
         let mut report = |i: usize| {
             let _ = progress.call1(&JsValue::NULL, &JsValue::from(i as u32));
         };
-        let part = carry_part(&templates[..take.min(templates.len())], first, library.classes(), &self.segmenter, rule, &mut report).map_err(js_error)?;
+        let part = carry_part(&templates[from..to.max(from)], offset + from, library.classes(), &self.segmenter, rule, &mut report).map_err(js_error)?;
         Ok(CarriedShare { part })
     }
 

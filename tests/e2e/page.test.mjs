@@ -336,6 +336,20 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   await page.getByRole('button', { name: 'Label from templates' }).click();
   await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor({ timeout: 120000 });
   assert.deepEqual(await page.evaluate(() => window.lunette.seg()), labels);
+  // Two cores: a second worker carried one of the two templates. The same labels from one
+  // worker, and when the second runs out of memory (the first then carries its share too).
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  assert.equal(await page.evaluate(() => window.lunette.transferWorkers()), cores >= 2 ? 2 : 1);
+  for (const setup of [() => window.lunette.exhaustHelperMemory(), () => window.lunette.shareTransfer(false)]) {
+    const before = await page.evaluate(() => window.lunette.lastSeconds());
+    await page.evaluate(setup);
+    await page.getByRole('button', { name: 'Label from templates' }).click();
+    await page.waitForFunction((b) => window.lunette.lastSeconds() !== b, before, { timeout: 120000 });
+    await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor();
+    assert.deepEqual(await page.evaluate(() => window.lunette.seg()), labels);
+  }
+  assert.equal(await page.evaluate(() => window.lunette.transferWorkers()), 1);
+  await page.evaluate(() => window.lunette.shareTransfer(true));
   // The library survives a reload.
   await page.reload();
   await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });

@@ -1,0 +1,79 @@
+// Page benchmark of a shop's library: twelve templates (the ten PSB frames, their front/temple
+// truth renumbered as the real frames' temple 0 / front 1, and two real frames) imported from
+// one library file, then "Label from templates" on the third real frame, in headless Chromium:
+// the first time (templates prepared in the workers), again, and again on one worker only
+// (the page carries a library on two workers when the machine has two cores). The labels of
+// the three runs are compared (accuracy is `lunette eval-transfer`'s).
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { openPage, root, shared } from '../tests/e2e/harness.mjs';
+
+const out = path.join(root, 'bench/out/page-library');
+const lunette = path.join(root, 'target/release/lunette');
+const REAL = ['eyeglasses', 'plastic-sunglasses', 'sport-b307'];
+const TARGET = 'plastic-sunglasses';
+const readSeg = (file) => fs.readFileSync(file, 'utf8').trim().split('\n').map(Number);
+
+fs.rmSync(out, { recursive: true, force: true });
+fs.mkdirSync(out, { recursive: true });
+const args = [];
+for (let id = 41; id <= 50; id++) {
+  const labels = path.join(out, `psb${id}.seg`);
+  fs.writeFileSync(labels, readSeg(path.join(shared, `psb-glasses/semantic/${id}.lab`)).map((l) => 1 - l).join('\n') + '\n');
+  args.push('--mesh', path.join(shared, `psb-glasses/off/${id}.off`), '--labels', labels);
+}
+for (const name of REAL.filter((n) => n !== TARGET)) {
+  args.push('--mesh', path.join(shared, `real-frames/${name}/scene.gltf`), '--labels', path.join(shared, `real-frames/${name}/truth.seg`));
+}
+const library = path.join(out, 'library.zip');
+const made = spawnSync(lunette, ['train', ...args, '--names', 'temple,front,lens,nose pad,hardware', '--out', library], { encoding: 'utf8' });
+if (made.status !== 0) throw new Error(`lunette train failed:\n${made.stderr}`);
+
+const browser = await openPage();
+const { page } = browser;
+async function status(text, timeout = 600000) {
+  const said = page.getByRole('status').filter({ hasText: text });
+  const alert = page.getByRole('alert');
+  await Promise.race([said.waitFor({ timeout }), alert.waitFor({ timeout })]);
+  if (await alert.isVisible()) throw new Error(`waiting for "${text}", the page says: ${await alert.textContent()}`);
+}
+/** "Label from templates" once: the page's own seconds from the click to the labels, and the labels. */
+async function label() {
+  const before = await page.evaluate(() => window.lunette.lastSeconds());
+  await page.getByRole('button', { name: 'Label from templates' }).click();
+  await page.waitForFunction((b) => window.lunette.lastSeconds() !== b, before, { timeout: 600000 });
+  await status('Labelled from 12 templates');
+  return page.evaluate(() => ({ seconds: window.lunette.lastSeconds(), workers: window.lunette.transferWorkers(), labels: window.lunette.seg() }));
+}
+try {
+  await status('Sample frame loaded', 60000);
+  const start = Date.now();
+  await page.locator('#library-file').setInputFiles(library);
+  await status('Imported 12 templates');
+  const importSeconds = (Date.now() - start) / 1000;
+  const dir = path.join(shared, `real-frames/${TARGET}`);
+  await page.locator('#file').setInputFiles(['scene.gltf', 'scene.bin'].map((f) => path.join(dir, f)));
+  await status(`Opened scene.gltf`);
+  const faces = await page.locator('[data-stat="input_faces"]').textContent();
+  const first = await label();
+  const again = await label();
+  await page.evaluate(() => window.lunette.shareTransfer(false));
+  const one = await label();
+  const same = (a) => (a.labels.every((l, f) => l === one.labels[f]) ? 'identical' : 'DIFFERENT');
+  const lines = [
+    '',
+    `Page, a library of twelve templates (ten PSB, two real frames) onto ${TARGET} (${faces} faces):`,
+    '',
+    '| step | workers | seconds | labels as on one worker |',
+    '|---|---:|---:|---|',
+    `| import the library file (each template's spectrum computed) | | ${importSeconds.toFixed(2)} | |`,
+    `| "Label from templates", first time (the templates prepared) | ${first.workers} | ${first.seconds.toFixed(2)} | ${same(first)} |`,
+    `| again | ${again.workers} | ${again.seconds.toFixed(2)} | ${same(again)} |`,
+    `| again, one worker | ${one.workers} | ${one.seconds.toFixed(2)} | |`,
+  ];
+  fs.appendFileSync(path.join(root, 'bench/out/segment.md'), lines.join('\n') + '\n');
+  console.log(lines.join('\n'));
+} finally {
+  await browser.close();
+}
