@@ -1,8 +1,9 @@
 // Page benchmark of a shop's library: twelve templates (the ten PSB frames, their front/temple
 // truth renumbered as the real frames' temple 0 / front 1, and two real frames) imported from
 // one library file, then "Label from templates" on the third real frame, in headless Chromium:
-// the first time (templates prepared in the workers), again, and again on one worker only
-// (the page carries a library on two workers when the machine has two cores). The labels of
+// the first time (templates prepared in the workers), again, again on one worker only (the
+// page carries a library on two workers when the machine has two cores), and on the next frame
+// opened (the workers keep the templates prepared). The labels of
 // the three runs are compared (accuracy is `lunette eval-transfer`'s).
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -60,6 +61,14 @@ try {
   const again = await label();
   await page.evaluate(() => window.lunette.shareTransfer(false));
   const one = await label();
+  await page.evaluate(() => window.lunette.shareTransfer(true));
+  // The next frame of the day, opened after this one: the workers still hold the templates.
+  const next = path.join(out, 'aviator.glb');
+  spawnSync(lunette, ['generate', '--pieces', 'aviator', '--out', next, '--labels-out', path.join(out, 'aviator.seg')], { stdio: 'inherit' });
+  await page.locator('#file').setInputFiles(next);
+  await status('Opened aviator.glb');
+  const nextFrame = await label();
+  const nextFaces = await page.locator('[data-stat="input_faces"]').textContent();
   const same = (a) => (a.labels.every((l, f) => l === one.labels[f]) ? 'identical' : 'DIFFERENT');
   const lines = [
     '',
@@ -71,6 +80,7 @@ try {
     `| "Label from templates", first time (the templates prepared) | ${first.workers} | ${first.seconds.toFixed(2)} | ${same(first)} |`,
     `| again | ${again.workers} | ${again.seconds.toFixed(2)} | ${same(again)} |`,
     `| again, one worker | ${one.workers} | ${one.seconds.toFixed(2)} | |`,
+    `| the next frame (a generated aviator in pieces, ${nextFaces} faces), opened after it | ${nextFrame.workers} | ${nextFrame.seconds.toFixed(2)} | |`,
   ];
   fs.appendFileSync(path.join(root, 'bench/out/segment.md'), lines.join('\n') + '\n');
   console.log(lines.join('\n'));

@@ -36,6 +36,8 @@ const state = {
   catalogue: { frames: [], current: -1 }, labelling: null, catalogueFaults: {},
   // A library file being imported ({cancel(), done()}); the template ids the worker holds prepared.
   importing: null, workerTemplates: null,
+  // Whether the segmentation worker has a Segment or transfer to answer.
+  workerBusy: false,
   // The second worker of "Label from templates", and the templates started so far.
   helper: new CarryHelper(), carrying: null, oneTransferWorker: false, helperFault: false, transferWorkers: 0,
 };
@@ -207,13 +209,15 @@ function startWorker() {
   if (state.helper.busy) state.helper.stop();
   state.workerTemplates = null;
   state.workerReady = false;
+  state.workerBusy = false;
   state.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   state.worker.onmessage = ({ data }) => {
     if (data.type === 'progress') setProgress(data.stage, data.fraction);
     else if (data.type === 'carrying') templates.showCarrying(data.template, data.of);
     else if (data.type === 'transfer-rule') state.helper.carry(data.request, data.rule);
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
-    else if (data.type === 'labels') {
+    if (['labels', 'transferred', 'error'].includes(data.type)) state.workerBusy = false;
+    if (data.type === 'labels') {
       state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
       showUnseeded(); renderResult(); paint(); persist(); say('Segmented.');
@@ -296,7 +300,16 @@ async function show(mesh, source) {
   paint();
   // The previous mesh's spectrum job goes first, so the new worker is never handed its result.
   startSpectrum(source);
-  startWorker();
+  openInWorker();
+}
+
+/** Gives the open mesh to the segmentation worker: the same worker when it is idle, so that
+ *  the templates it holds prepared (and their fits) serve the next frame too; a new one when
+ *  it is busy with the previous mesh, whose answers would come too late. */
+function openInWorker() {
+  if (!state.worker || state.workerBusy || !state.workerReady) { startWorker(); return; }
+  state.workerReady = false;
+  state.worker.postMessage(state.source);
 }
 
 /** Keeps the file's pieces and named parts; lists the parts when there are several. */
@@ -337,6 +350,7 @@ function segment() {
   state.started = performance.now();
   const faces = [...state.seeds.keys()];
   const carriedFaces = [...state.carried.keys()];
+  state.workerBusy = true;
   state.worker.postMessage({
     type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
     carriedFaces, carriedLabels: carriedFaces.map((f) => state.carried.get(f)),
@@ -518,6 +532,8 @@ window.lunette = {
   lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */
   exhaustWorkerMemory: () => state.worker.postMessage({ type: 'exhaust-memory' }),
+  /** Replaces the segmentation worker by a fresh one, as Cancel does. */
+  restartWorker: () => startWorker(),
   /** How many workers the last "Label from templates" carried templates on. */
   transferWorkers: () => state.transferWorkers,
   /** Whether "Label from templates" may use a second worker (the bench compares both). */

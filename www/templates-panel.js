@@ -80,6 +80,7 @@ export async function labelFromTemplates() {
   state.carrying = new Set();
   state.transferWorkers = first > 0 ? 2 : 1;
   state.workerTemplates = null;
+  state.workerBusy = true;
   state.worker.postMessage({ type: 'transfer', templates: workerHolds ? null : templates, key, classes, helperFrom: first, request });
   if (first > 0) {
     const exhaust = state.helperFault;

@@ -350,6 +350,20 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   }
   assert.equal(await page.evaluate(() => window.lunette.transferWorkers()), 1);
   await page.evaluate(() => window.lunette.shareTransfer(true));
+  // The next frame goes to the same idle worker, its templates still prepared: labelled as a
+  // fresh worker labels it.
+  await openPsb(page, 45);
+  const labelled = async () => {
+    const before = await page.evaluate(() => window.lunette.lastSeconds());
+    await page.getByRole('button', { name: 'Label from templates' }).click();
+    await page.waitForFunction((b) => window.lunette.lastSeconds() !== b, before, { timeout: 120000 });
+    await page.getByRole('status').filter({ hasText: 'Labelled from 2 templates' }).waitFor();
+    return page.evaluate(() => window.lunette.seg());
+  };
+  const next = await labelled();
+  assert.ok(agreement(next, psbTruth(45)) >= 0.9, `front/temple of 45 from 41 and 42: ${agreement(next, psbTruth(45)).toFixed(4)}`);
+  await page.evaluate(() => window.lunette.restartWorker());
+  assert.deepEqual(await labelled(), next);
   // The library survives a reload.
   await page.reload();
   await page.getByRole('status').filter({ hasText: 'Sample frame loaded' }).waitFor({ timeout: 30000 });
