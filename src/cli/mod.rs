@@ -2,6 +2,7 @@
 //! all file access goes through [`Io`], so both builds behave the same.
 
 mod args;
+mod carry_on_threads;
 mod eval;
 mod eval_transfer;
 mod generate;

@@ -1,7 +1,8 @@
 use super::{load_mesh_file, read_labels, write_labels, Io};
 use crate::mesh::LoadedMesh;
 use crate::segment::{Method, Seeds, Segmenter};
-use crate::transfer::{transfer_labels, Template, TemplateSet, TransferRule, Transferred};
+use super::carry_on_threads::transfer_on_threads;
+use crate::transfer::{Template, TemplateSet, TransferRule, Transferred};
 use crate::spectral::EigsOptions;
 use web_time::Instant;
 
@@ -184,8 +185,8 @@ struct Labelled {
     template_seconds: f64,
 }
 
-/// Labels the loaded target `mesh` from `templates`.
-fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule) -> Result<Labelled, String> {
+/// Labels the loaded target `mesh` from `templates`, their fits or maps shared among `threads`.
+fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule, threads: usize) -> Result<Labelled, String> {
     let start = Instant::now();
     let target = Segmenter::new(mesh, &EigsOptions::default());
     let list: Vec<Template> = templates.prepared.iter().map(|(s, l)| Template { segmenter: s, labels: l }).collect();
@@ -194,17 +195,19 @@ fn label_target(templates: &Templates, mesh: LoadedMesh, rule: TransferRule) -> 
         target.spectrum().map_err(|e| e.to_string())?;
     }
     let prepared = start.elapsed().as_secs_f64();
-    let result = transfer_labels(&list, templates.classes, &target, rule).map_err(|e| e.to_string())?;
+    let result = transfer_on_threads(&list, templates.classes, &target, rule, threads).map_err(|e| e.to_string())?;
     Ok(Labelled { target, result, templates: list.len(), seconds: (prepared, start.elapsed().as_secs_f64()), template_seconds: templates.seconds })
 }
 
 /// Labels every target, calling `finish(index, labelled, io)` as each is done (in any order):
-/// the meshes are read here, in order, and labelled on every core the machine has.
+/// the meshes are read here, in order, and labelled on every core the machine has (one target:
+/// its templates shared among them).
 fn label_targets(templates: &Templates, targets: &[String], rule: TransferRule, io: &mut dyn Io, finish: &mut dyn FnMut(usize, Result<Labelled, String>, &mut dyn Io)) {
-    let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(targets.len());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let workers = cores.min(targets.len());
     if workers < 2 || cfg!(target_arch = "wasm32") {
         for (i, t) in targets.iter().enumerate() {
-            let labelled = load_mesh_file(t, io).and_then(|mesh| label_target(templates, mesh, rule));
+            let labelled = load_mesh_file(t, io).and_then(|mesh| label_target(templates, mesh, rule, cores));
             finish(i, labelled, io);
         }
         return;
@@ -222,7 +225,7 @@ fn label_targets(templates: &Templates, targets: &[String], rule: TransferRule, 
                     Err(_) => return,
                 };
                 let Ok((i, mesh)) = job else { return };
-                let _ = results.send((i, label_target(templates, mesh, rule)));
+                let _ = results.send((i, label_target(templates, mesh, rule, 1)));
             });
         }
         drop(results);
