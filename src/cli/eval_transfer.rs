@@ -83,23 +83,22 @@ pub fn run(args: &EvalTransferArgs, io: &mut dyn Io) -> Result<(), String> {
     for &rule in args.rules {
         let mut single = Scores::default();
         let mut all = Scores::default();
-        for target in &targets {
-            let others: Vec<&Model> = sources.iter().filter(|m| templates.is_some() || m.id != target.id).collect();
-            for &source in &others {
-                let score = score_pair(&[source], target, classes, rule, args.corrections)?;
+        let own = templates.is_none();
+        for (target, scored) in targets.iter().zip(score_targets(&targets, sources, own, classes, rule, args.corrections)?) {
+            let (ones, together) = scored;
+            for (source, score) in ones {
                 if args.verbose {
-                    io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": source.id, "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
+                    io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": source, "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
                 }
                 single.push(score);
             }
-            let score = score_pair(&others, target, classes, rule, args.corrections)?;
             if args.verbose {
-                io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": "all others", "target": target.id, "accuracy": score.accuracy, "iou": score.iou})));
+                io.stderr(&format!("{}\n", serde_json::json!({"rule": rule.name(), "template": "all others", "target": target.id, "accuracy": together.accuracy, "iou": together.iou})));
             }
-            all.push(score);
+            all.push(together);
         }
         out.push_str(&single.row(rule.name(), "one", classes));
-        out.push_str(&all.row(rule.name(), if templates.is_some() { "all" } else { "all others" }, classes));
+        out.push_str(&all.row(rule.name(), if own { "all others" } else { "all" }, classes));
     }
     io.stdout(&out);
     Ok(())
@@ -166,6 +165,33 @@ struct Score {
     wrong: (f64, f64),
     /// Share of the surface below 0.5 confidence.
     uncertain: f64,
+}
+
+/// Each target's scores, in `targets`' order: from each of the other `sources` (named by id;
+/// every source if they are not the targets themselves, `own` false), then from all of them at
+/// once. The targets are shared among the machine's cores; each is scored as alone.
+#[allow(clippy::type_complexity)]
+fn score_targets(targets: &[Model], sources: &[Model], own: bool, classes: usize, rule: TransferRule, corrections: usize) -> Result<Vec<(Vec<(String, Score)>, Score)>, String> {
+    let score_target = |target: &Model| -> Result<(Vec<(String, Score)>, Score), String> {
+        let others: Vec<&Model> = sources.iter().filter(|m| !own || m.id != target.id).collect();
+        let ones = others.iter().map(|&source| Ok((source.id.clone(), score_pair(&[source], target, classes, rule, corrections)?))).collect::<Result<Vec<_>, String>>()?;
+        Ok((ones, score_pair(&others, target, classes, rule, corrections)?))
+    };
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(targets.len());
+    if threads < 2 || cfg!(target_arch = "wasm32") {
+        return targets.iter().map(score_target).collect();
+    }
+    let mut scored: Vec<(usize, Result<_, String>)> = std::thread::scope(|scope| {
+        let running: Vec<_> = (0..threads)
+            .map(|t| {
+                let score_target = &score_target;
+                scope.spawn(move || (t..targets.len()).step_by(threads).map(|i| (i, score_target(&targets[i]))).collect::<Vec<_>>())
+            })
+            .collect();
+        running.into_iter().flat_map(|r| r.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))).collect()
+    });
+    scored.sort_by_key(|(i, _)| *i);
+    scored.into_iter().map(|(_, s)| s).collect()
 }
 
 fn score_pair(sources: &[&Model], target: &Model, classes: usize, rule: TransferRule, corrections: usize) -> Result<Score, String> {
