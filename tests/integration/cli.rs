@@ -121,7 +121,9 @@ fn templates_with_other_label_names_are_refused() {
 fn several_targets_are_labelled_in_one_call_and_a_bad_one_does_not_stop_the_others() {
     let mut io = DiskIo::default();
     io.written.insert("broken.off".into(), b"OFF\n3 1 0\n0 0 0\n".to_vec());
-    let template = format!("--source {DATA}/off/41.off --source-labels {DATA}/semantic/41.lab");
+    // Two templates: a target alone has them carried on threads of their own, a catalogue's
+    // targets each on one thread; the labels must not depend on it.
+    let template = format!("--source {DATA}/off/41.off --source-labels {DATA}/semantic/41.lab --source {DATA}/off/42.off --source-labels {DATA}/semantic/42.lab");
     let cmd = format!("transfer {template} --target {DATA}/off/47.off broken.off {DATA}/off/48.off --out-dir cat --confidence-out-dir conf --timings");
     assert_eq!(lunette(&cmd, &mut io), 1, "a target that cannot be read fails the run");
     assert!(io.err.contains("broken.off: not labelled") && io.err.contains("1 of 3 targets could not be labelled: broken.off"), "{}", io.err);
