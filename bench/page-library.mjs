@@ -1,8 +1,8 @@
 // Page benchmark of a shop's library: twelve templates (the ten PSB frames, their front/temple
 // truth renumbered as the real frames' temple 0 / front 1, and two real frames) imported from
 // one library file, then "Label from templates" on the third real frame, in headless Chromium:
-// the first time (templates prepared in the workers), again, again on one worker only (the
-// page carries a library on two workers when the machine has two cores), and on the next frame
+// the first time (templates prepared in the workers), again, again on three workers and on one
+// (the page carries a library on one worker per core, up to four), and on the next frame
 // opened (the workers keep the templates prepared). The labels of
 // the three runs are compared (accuracy is `lunette eval-transfer`'s).
 import { spawnSync } from 'node:child_process';
@@ -59,9 +59,11 @@ try {
   const faces = await page.locator('[data-stat="input_faces"]').textContent();
   const first = await label();
   const again = await label();
-  await page.evaluate(() => window.lunette.shareTransfer(false));
+  await page.evaluate(() => window.lunette.shareTransfer(3));
+  const three = await label();
+  await page.evaluate(() => window.lunette.shareTransfer(1));
   const one = await label();
-  await page.evaluate(() => window.lunette.shareTransfer(true));
+  await page.evaluate(() => window.lunette.shareTransfer());
   // The next frame of the day, opened after this one: the workers still hold the templates.
   const next = path.join(out, 'aviator.glb');
   spawnSync(lunette, ['generate', '--pieces', 'aviator', '--out', next, '--labels-out', path.join(out, 'aviator.seg')], { stdio: 'inherit' });
@@ -79,6 +81,7 @@ try {
     `| import the library file (each template's spectrum computed) | | ${importSeconds.toFixed(2)} | |`,
     `| "Label from templates", first time (the templates prepared) | ${first.workers} | ${first.seconds.toFixed(2)} | ${same(first)} |`,
     `| again | ${again.workers} | ${again.seconds.toFixed(2)} | ${same(again)} |`,
+    `| again, three workers (more than this machine may have cores) | ${three.workers} | ${three.seconds.toFixed(2)} | ${same(three)} |`,
     `| again, one worker | ${one.workers} | ${one.seconds.toFixed(2)} | |`,
     `| the next frame (a generated aviator in pieces, ${nextFaces} faces), opened after it | ${nextFrame.workers} | ${nextFrame.seconds.toFixed(2)} | |`,
   ];

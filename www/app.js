@@ -5,7 +5,6 @@ import * as store from './store.js';
 import * as templates from './templates-panel.js';
 import { GREY, labelColour, colourOf } from './colours.js';
 import { SpectrumJob } from './spectrum.js';
-import { CarryHelper } from './carry-helper.js';
 import * as pieces from './pieces.js';
 import { wireCanvas } from './canvas.js';
 import * as catalogue from './catalogue.js';
@@ -38,8 +37,8 @@ const state = {
   importing: null, workerTemplates: null,
   // Whether the segmentation worker has a Segment or transfer to answer.
   workerBusy: false,
-  // The second worker of "Label from templates", and the templates started so far.
-  helper: new CarryHelper(), carrying: null, oneTransferWorker: false, helperFault: false, transferWorkers: 0,
+  // The helper workers of "Label from templates", and the templates started so far.
+  helpers: [], carrying: null, transferWorkersWanted: undefined, helperFault: false, transferWorkers: 0,
 };
 
 /** A key that tells this mesh from others: name and welded counts. */
@@ -206,7 +205,7 @@ function setProgress(stage, fraction) {
 function startWorker() {
   state.worker?.terminate();
   // A share for the stopped worker's transfer would only delay the next one.
-  if (state.helper.busy) state.helper.stop();
+  state.helpers.filter((h) => h.busy).forEach((h) => h.stop());
   state.workerTemplates = null;
   state.workerReady = false;
   state.workerBusy = false;
@@ -214,7 +213,7 @@ function startWorker() {
   state.worker.onmessage = ({ data }) => {
     if (data.type === 'progress') setProgress(data.stage, data.fraction);
     else if (data.type === 'carrying') templates.showCarrying(data.template, data.of);
-    else if (data.type === 'transfer-rule') state.helper.carry(data.request, data.rule);
+    else if (data.type === 'transfer-rule') state.helpers.forEach((h) => h.carry(data.request, data.rule));
     else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
     if (['labels', 'transferred', 'error'].includes(data.type)) state.workerBusy = false;
     if (data.type === 'labels') {
@@ -536,9 +535,10 @@ window.lunette = {
   restartWorker: () => startWorker(),
   /** How many workers the last "Label from templates" carried templates on. */
   transferWorkers: () => state.transferWorkers,
-  /** Whether "Label from templates" may use a second worker (the bench compares both). */
-  shareTransfer: (on) => { state.oneTransferWorker = !on; },
-  /** The next "Label from templates" runs its second worker out of memory. */
+  /** How many workers "Label from templates" carries on (undefined: one per core, up to four;
+   *  the bench compares them). */
+  shareTransfer: (workers) => { state.transferWorkersWanted = workers; },
+  /** The next "Label from templates" runs its helper workers out of memory. */
   exhaustHelperMemory: () => { state.helperFault = true; },
   /** The next "Label all" runs frame `name`'s worker out of memory `times` times first. */
   exhaustCatalogueWorker: (name, times) => { state.catalogueFaults = { ...state.catalogueFaults, [name]: times }; },

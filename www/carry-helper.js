@@ -1,14 +1,18 @@
-// "Label from templates" on two cores: a second worker carries the library's later templates
-// while the segmentation worker carries the first ones, and sends its share there to be joined.
-// The helper is kept between transfers with its templates prepared, as the segmentation worker
-// keeps its own; it is stopped on Cancel and when it fails (the segmentation worker then
-// carries its share too).
+// "Label from templates" on several cores: helper workers carry the library's later templates
+// while the segmentation worker carries the first ones, and send their shares there to be
+// joined. Helpers are kept between transfers with their templates prepared, as the segmentation
+// worker keeps its own; one is stopped on Cancel and when it fails (the segmentation worker
+// then carries its share too).
 
-/** The first template a helper carries for a library of `n`: 0 (none) on one core or for one
- *  template. */
-export function helperFrom(n) {
-  const cores = navigator.hardwareConcurrency ?? 1;
-  return cores >= 2 && n >= 2 ? Math.ceil(n / 2) : 0;
+/** At most this many workers carry one library: each holds the open frame and its share of
+ *  the templates, and a shop's library is a few dozen frames. */
+const MOST_WORKERS = 4;
+
+/** A library of `n` templates cut into one share per worker, [from, to) each, the segmentation
+ *  worker's first: one per core up to `MOST_WORKERS` (or `workers`, if given), none empty. */
+export function transferShares(n, workers) {
+  const count = Math.max(1, Math.min(workers ?? Math.min(navigator.hardwareConcurrency ?? 1, MOST_WORKERS), n));
+  return Array.from({ length: count }, (_, i) => [Math.floor((i * n) / count), Math.floor(((i + 1) * n) / count)]);
 }
 
 export class CarryHelper {

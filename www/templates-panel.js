@@ -3,7 +3,7 @@
 // page gives it what it shares (`connect`): its state and the helpers that talk and download.
 import * as library from './templates.js';
 import { exportLibrary, importLibrary } from './library-file.js';
-import { helperFrom } from './carry-helper.js';
+import { CarryHelper, transferShares } from './carry-helper.js';
 
 const $ = (selector) => document.querySelector(selector);
 let state, say, warn, setProgress, download, awaitSpectrum;
@@ -70,28 +70,30 @@ export async function labelFromTemplates() {
   // The workers keep the templates of their last transfer prepared: they are sent only when
   // the library changed since, or the worker is new.
   const key = entries.map((e) => e.id).join(' ');
-  const first = state.oneTransferWorker ? 0 : helperFrom(entries.length);
-  const helper = state.helper;
+  const shares = transferShares(entries.length, state.transferWorkersWanted);
+  const helpers = shares.slice(1).map(([from, to], i) => ({ from, to, key: `${key} @${from}-${to}`, helper: (state.helpers[i] ??= new CarryHelper()) }));
+  state.helpers.splice(helpers.length).forEach((h) => h.stop());
   const workerHolds = state.workerTemplates === key;
-  const needed = !workerHolds || (first > 0 && !helper.holds(key));
+  const needed = !workerHolds || helpers.some((h) => !h.helper.holds(h.key));
   const templates = needed ? await library.loadAll() : null;
   if (request !== state.requests) return;
   const classes = entries[0].labels.length;
   state.carrying = new Set();
-  state.transferWorkers = first > 0 ? 2 : 1;
+  state.transferWorkers = shares.length;
   state.workerTemplates = null;
   state.workerBusy = true;
-  state.worker.postMessage({ type: 'transfer', templates: workerHolds ? null : templates, key, classes, helperFrom: first, request });
-  if (first > 0) {
-    const exhaust = state.helperFault;
-    state.helperFault = false;
+  const helperFrom = shares.length > 1 ? shares[1][0] : 0;
+  state.worker.postMessage({ type: 'transfer', templates: workerHolds ? null : templates, key, classes, helperFrom, request });
+  const exhaust = state.helperFault;
+  state.helperFault = false;
+  for (const { from, to, key: shareKey, helper } of helpers) {
     helper.start({
-      request, source: state.source, spectrum: state.spectrum.result, key, classes, first, total: entries.length,
-      templates: helper.holds(key) ? null : templates.slice(first), exhaust,
+      request, source: state.source, spectrum: state.spectrum.result, key: shareKey, classes, first: from, total: entries.length,
+      templates: helper.holds(shareKey) ? null : templates.slice(from, to), exhaust,
     }, {
       carrying: showCarrying,
       share: (share) => state.worker.postMessage({ ...share, type: 'carried-share' }, [share.sums.buffer]),
-      failed: () => state.worker.postMessage({ type: 'carry-rest', request }),
+      failed: () => state.worker.postMessage({ type: 'carry-rest', request, from, to }),
     });
   }
 }

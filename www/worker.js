@@ -8,10 +8,11 @@
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker) |
 // {type: 'export-library', templates, labels} | {type: 'import-library', bytes} (a library file's).
-// "Label from templates" on two workers: 'transfer' with helperFrom (the first template the
-// helper carries) posts transfer-rule, then waits for {type: 'carried-share', ...} (the helper's,
-// forwarded) or {type: 'carry-rest'} (the helper failed); the helper gets {type: 'prepare-share',
-// source, spectrum, templates, key, classes, first, total} then {type: 'carry-share', rule}.
+// "Label from templates" on several workers: 'transfer' with helperFrom (the first template the
+// helpers carry) posts transfer-rule, then waits for {type: 'carried-share', ...} (a helper's,
+// forwarded) or {type: 'carry-rest', from, to} (a helper failed) until the library is covered;
+// each helper gets {type: 'prepare-share', source, spectrum, templates, key, classes, first,
+// total} then {type: 'carry-share', rule}.
 // Messages out: progress, carrying, ready, spectrum, labels, transfer-rule, transferred,
 // carried-share, frame-labelled, library-file, library-template, library-imported, error.
 import init, { CarriedShare, SegmentSession, TemplateLibrary, TemplateSetFile, exhaust_memory } from './pkg/lunette.js';
@@ -79,10 +80,10 @@ function transfer({ templates, key, classes, helperFrom, request }) {
   }
   const rule = prepared.transfer_rule(transferLibrary);
   postMessage({ type: 'transfer-rule', rule, request });
-  pending?.own.free();
+  pending?.shares.forEach((share) => share.free());
   pending = null;
   const own = prepared.carry_share(transferLibrary, 0, helperFrom, 0, rule, announce);
-  pending = { request, key, rule, first: helperFrom, own, other: null };
+  pending = { request, key, rule, shares: [own] };
   finishShared();
 }
 
@@ -90,28 +91,33 @@ function postTransferred(out, key) {
   postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: transferLibrary.len(), key });
 }
 
-/** "Label from templates" on two workers: this one's share of the library, kept until the
- *  helper's share arrives (or, if the helper failed, until this worker has carried it too). */
+/** "Label from templates" on several workers: this one's share of the library and the helpers'
+ *  as they arrive (or as this worker carries a failed helper's), joined once they cover it. */
 let pending = null;
 
-function carriedShare({ request, first, count, rule, classes, sums }) {
-  if (pending?.request !== request) return;
-  pending.other = new CarriedShare(first, count, rule, classes, sums);
+function addShare(request, first, carry) {
+  if (pending?.request !== request || pending.shares.some((s) => s.first() === first)) return;
+  pending.shares.push(carry());
   finishShared();
 }
 
-function carryRest({ request }) {
-  if (pending?.request !== request) return;
+function carriedShare({ request, first, count, rule, classes, sums }) {
+  addShare(request, first, () => new CarriedShare(first, count, rule, classes, sums));
+}
+
+function carryRest({ request, from, to }) {
   const n = transferLibrary.len();
-  pending.other = prepared.carry_share(transferLibrary, pending.first, n, 0, pending.rule, (i) => postMessage({ type: 'carrying', template: i, of: n }));
-  finishShared();
+  addShare(request, from, () => prepared.carry_share(transferLibrary, from, to, 0, pending.rule, (i) => postMessage({ type: 'carrying', template: i, of: n })));
 }
 
 function finishShared() {
-  if (!pending?.own || !pending.other) return;
-  const { own, other, key } = pending;
+  const carried = pending?.shares.reduce((sum, s) => sum + s.count(), 0);
+  if (carried !== transferLibrary.len()) return;
+  const { shares, key } = pending;
   pending = null;
-  postTransferred(prepared.transfer_carried(transferLibrary, own.join(other)), key);
+  shares.sort((a, b) => a.first() - b.first());
+  const [own, ...rest] = shares;
+  postTransferred(prepared.transfer_carried(transferLibrary, rest.reduce((all, share) => all.join(share), own)), key);
 }
 
 /** The helper's side: the open frame and the library's templates from `first` on, prepared

@@ -340,7 +340,7 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
   // worker, and when the second runs out of memory (the first then carries its share too).
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
   assert.equal(await page.evaluate(() => window.lunette.transferWorkers()), cores >= 2 ? 2 : 1);
-  for (const setup of [() => window.lunette.exhaustHelperMemory(), () => window.lunette.shareTransfer(false)]) {
+  for (const setup of [() => window.lunette.exhaustHelperMemory(), () => window.lunette.shareTransfer(1)]) {
     const before = await page.evaluate(() => window.lunette.lastSeconds());
     await page.evaluate(setup);
     await page.getByRole('button', { name: 'Label from templates' }).click();
@@ -349,7 +349,7 @@ test('a library of two PSB frames labels a third; a click where it is wrong corr
     assert.deepEqual(await page.evaluate(() => window.lunette.seg()), labels);
   }
   assert.equal(await page.evaluate(() => window.lunette.transferWorkers()), 1);
-  await page.evaluate(() => window.lunette.shareTransfer(true));
+  await page.evaluate(() => window.lunette.shareTransfer());
   // The next frame goes to the same idle worker, its templates still prepared: labelled as a
   // fresh worker labels it.
   await openPsb(page, 45);
