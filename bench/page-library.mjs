@@ -1,10 +1,10 @@
 // Page benchmark of a shop's library: twelve templates (the ten PSB frames, their front/temple
 // truth renumbered as the real frames' temple 0 / front 1, and two real frames) imported from
 // one library file, then "Label from templates" on the third real frame, in headless Chromium:
-// the first time (templates prepared in the workers), again, again on three workers and on one
-// (the page carries a library on one worker per core, up to four), and on the next frame
-// opened (the workers keep the templates prepared). The labels of
-// the three runs are compared (accuracy is `lunette eval-transfer`'s).
+// the first time (templates prepared in the workers) and again; then on the next frame opened
+// (the workers keep the templates prepared), again on three workers and on one (the page
+// carries a library on one worker per core, up to four), the labels compared (accuracy is
+// `lunette eval-transfer`'s).
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -59,31 +59,31 @@ try {
   const faces = await page.locator('[data-stat="input_faces"]').textContent();
   const first = await label();
   const again = await label();
-  await page.evaluate(() => window.lunette.shareTransfer(3));
-  const three = await label();
-  await page.evaluate(() => window.lunette.shareTransfer(1));
-  const one = await label();
-  await page.evaluate(() => window.lunette.shareTransfer());
   // The next frame of the day, opened after this one: the workers still hold the templates.
   const next = path.join(out, 'aviator.glb');
   spawnSync(lunette, ['generate', '--pieces', 'aviator', '--out', next, '--labels-out', path.join(out, 'aviator.seg')], { stdio: 'inherit' });
   await page.locator('#file').setInputFiles(next);
   await status('Opened aviator.glb');
-  const nextFrame = await label();
   const nextFaces = await page.locator('[data-stat="input_faces"]').textContent();
-  const same = (a) => (a.labels.every((l, f) => l === one.labels[f]) ? 'identical' : 'DIFFERENT');
+  const nextFrame = await label();
+  await page.evaluate(() => window.lunette.shareTransfer(3));
+  const three = await label();
+  await page.evaluate(() => window.lunette.shareTransfer(1));
+  const one = await label();
+  await page.evaluate(() => window.lunette.shareTransfer());
+  const same = (a, b) => (a.labels.every((l, f) => l === b.labels[f]) ? 'identical' : 'DIFFERENT');
   const lines = [
     '',
-    `Page, a library of twelve templates (ten PSB, two real frames) onto ${TARGET} (${faces} faces):`,
+    `Page, a library of twelve templates (ten PSB, two real frames) onto ${TARGET} (${faces} faces), then onto the next frame opened, a generated aviator in pieces (${nextFaces} faces):`,
     '',
-    '| step | workers | seconds | labels as on one worker |',
+    '| step | workers | seconds | labels |',
     '|---|---:|---:|---|',
     `| import the library file (each template's spectrum computed) | | ${importSeconds.toFixed(2)} | |`,
-    `| "Label from templates", first time (the templates prepared) | ${first.workers} | ${first.seconds.toFixed(2)} | ${same(first)} |`,
-    `| again | ${again.workers} | ${again.seconds.toFixed(2)} | ${same(again)} |`,
-    `| again, three workers (more than this machine may have cores) | ${three.workers} | ${three.seconds.toFixed(2)} | ${same(three)} |`,
-    `| again, one worker | ${one.workers} | ${one.seconds.toFixed(2)} | |`,
-    `| the next frame (a generated aviator in pieces, ${nextFaces} faces), opened after it | ${nextFrame.workers} | ${nextFrame.seconds.toFixed(2)} | |`,
+    `| ${TARGET}: "Label from templates", first time (the templates prepared) | ${first.workers} | ${first.seconds.toFixed(2)} | |`,
+    `| ${TARGET}: again | ${again.workers} | ${again.seconds.toFixed(2)} | ${same(again, first)} to the first |`,
+    `| the aviator, opened next | ${nextFrame.workers} | ${nextFrame.seconds.toFixed(2)} | ${same(nextFrame, one)} to one worker's |`,
+    `| the aviator, three workers (more than this machine may have cores) | ${three.workers} | ${three.seconds.toFixed(2)} | ${same(three, one)} to one worker's |`,
+    `| the aviator, one worker | ${one.workers} | ${one.seconds.toFixed(2)} | |`,
   ];
   fs.appendFileSync(path.join(root, 'bench/out/segment.md'), lines.join('\n') + '\n');
   console.log(lines.join('\n'));
