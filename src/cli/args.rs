@@ -59,6 +59,10 @@ pub enum Command {
         /// (0 temple, 1 front, 2 lens, 3 nose pad, 4 hardware). --resolution is ignored.
         #[arg(long)]
         pieces: Option<String>,
+        /// With --pieces: proportions drawn from this seed (lenses, bridge, wire), as frames of
+        /// one design differ between makers; 0 keeps the design's own.
+        #[arg(long, default_value_t = 0)]
+        variant: u64,
         #[arg(long)]
         out: String,
         #[arg(long)]

@@ -1,5 +1,5 @@
 use super::Io;
-use crate::generate::{generate_frame, generate_frame_in_pieces, FrameParams, PiecesStyle, PIECE_CLASSES};
+use crate::generate::{generate_frame, generate_frame_in_pieces_varied, FrameParams, PiecesStyle, PIECE_CLASSES};
 use crate::mesh::{write_glb, write_glb_parts};
 
 /// Writes a generated frame as GLB (or OFF by extension) and its true labels as `.seg`.
@@ -16,11 +16,12 @@ pub fn run(resolution: usize, temples: bool, out: &str, labels_out: Option<&str>
     Ok(())
 }
 
-/// Writes a frame in pieces of design `style` as GLB and its classes as `.seg`.
-pub fn run_pieces(style: &str, out: &str, labels_out: Option<&str>, io: &mut dyn Io) -> Result<(), String> {
+/// Writes a frame in pieces of design `style` (its proportions drawn from `variant`, 0 for the
+/// design's own) as GLB and its classes as `.seg`.
+pub fn run_pieces(style: &str, variant: u64, out: &str, labels_out: Option<&str>, io: &mut dyn Io) -> Result<(), String> {
     let names: Vec<&str> = PiecesStyle::ALL.iter().map(|s| s.name()).collect();
     let style = PiecesStyle::parse(style).ok_or_else(|| format!("--pieces {style}: no such design (one of {})", names.join(", ")))?;
-    let frame = generate_frame_in_pieces(style);
+    let frame = generate_frame_in_pieces_varied(style, variant);
     io.write(out, &write_glb_parts(&frame.mesh, &frame.parts))?;
     write_labels(&frame.classes, labels_out, io)?;
     io.stderr(&format!("{} faces in {} pieces; labels {}\n", frame.mesh.face_count(), frame.parts.len(), PIECE_CLASSES.join(", ")));

@@ -48,11 +48,11 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
             eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
         }
         Command::Segment { mesh, seeds, method, out, timings } => segment::run(&mesh, &seeds, &method, &out, timings, io),
-        Command::Generate { resolution, temples, pieces: Some(style), out, labels_out } => {
+        Command::Generate { resolution, temples, pieces: Some(style), variant, out, labels_out } => {
             let _ = (resolution, temples);
-            generate::run_pieces(&style, &out, labels_out.as_deref(), io)
+            generate::run_pieces(&style, variant, &out, labels_out.as_deref(), io)
         }
-        Command::Generate { resolution, temples, pieces: None, out, labels_out } => {
+        Command::Generate { resolution, temples, pieces: None, out, labels_out, .. } => {
             generate::run(resolution, temples, &out, labels_out.as_deref(), io)
         }
         Command::Transfer { sets, targets, out, out_dir, confidence_out, confidence_out_dir, rule, timings, .. } => transfer::pair_sources(args).and_then(|sources| {

@@ -58,19 +58,33 @@ struct Shape {
     wire: f64,
 }
 
-fn shape(style: PiecesStyle) -> Shape {
-    match style {
+fn shape(style: PiecesStyle, variant: u64) -> Shape {
+    let s = match style {
         PiecesStyle::Aviator => Shape { lens: (0.26, 0.22), gap: 0.12, wire: 0.011 },
         PiecesStyle::Round => Shape { lens: (0.2, 0.19), gap: 0.16, wire: 0.013 },
         PiecesStyle::Rimless => Shape { lens: (0.24, 0.15), gap: 0.15, wire: 0.012 },
         PiecesStyle::Browline => Shape { lens: (0.23, 0.17), gap: 0.14, wire: 0.01 },
+    };
+    if variant == 0 {
+        return s;
     }
+    // Proportions as frames of one design differ between makers: lenses ±15 %, the bridge's
+    // gap −20 to +25 %, the wire −20 to +30 %.
+    use rand_core::{Rng, SeedableRng};
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(variant);
+    let mut factor = |low: f64, high: f64| low + (high - low) * (rng.next_u64() as f64 / u64::MAX as f64);
+    Shape { lens: (s.lens.0 * factor(0.85, 1.15), s.lens.1 * factor(0.85, 1.15)), gap: s.gap * factor(0.8, 1.25), wire: s.wire * factor(0.8, 1.3) }
 }
 
 /// Builds a frame of `style`, its width about 0.14 m, its temples opened backwards (−z).
 pub fn generate_frame_in_pieces(style: PiecesStyle) -> FrameInPieces {
+    generate_frame_in_pieces_varied(style, 0)
+}
+
+/// `generate_frame_in_pieces` with proportions drawn from `variant` (0: the design's own).
+pub fn generate_frame_in_pieces_varied(style: PiecesStyle, variant: u64) -> FrameInPieces {
     let mut out = FrameInPieces { mesh: TriMesh::default(), parts: Vec::new(), classes: Vec::new() };
-    let s = shape(style);
+    let s = shape(style, variant);
     let mut add = |name: String, class: u32, piece: TriMesh| {
         let start = out.mesh.faces.len();
         out.mesh.append(&piece);

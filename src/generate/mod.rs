@@ -10,5 +10,5 @@ mod sdf;
 mod tube;
 
 pub use frame::{generate_frame, FrameParams, LabelledMesh};
-pub use frame_in_pieces::{generate_frame_in_pieces, FrameInPieces, PiecesStyle, PIECE_CLASSES};
+pub use frame_in_pieces::{generate_frame_in_pieces, generate_frame_in_pieces_varied, FrameInPieces, PiecesStyle, PIECE_CLASSES};
 pub use icosphere::{icosphere, subdivide};

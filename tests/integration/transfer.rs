@@ -963,3 +963,22 @@ fn a_library_carried_in_shares_labels_as_it_does_whole() {
     assert_eq!(shared.labels, whole.labels);
     assert_eq!(shared.confidence, whole.confidence);
 }
+
+/// Frames of one design differ between makers: an aviator of other proportions (lenses, bridge
+/// and wire redrawn) is labelled from the design's own as its truth has it.
+#[test]
+fn an_aviator_of_other_proportions_is_labelled_from_the_design() {
+    use lunette::generate::{generate_frame_in_pieces_varied, PiecesStyle};
+    let prepared = |variant| {
+        let frame = generate_frame_in_pieces_varied(PiecesStyle::Aviator, variant);
+        let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+        let classes: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+        (Segmenter::new(mesh, &Default::default()), classes, frame.mesh.positions)
+    };
+    let (template, labels, design) = prepared(0);
+    let (target, truth, other) = prepared(1);
+    assert_ne!(design, other, "variant 1 redraws the design");
+    let got = transfer_labels(&[Template { segmenter: &template, labels: &labels }], 5, &target, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
+    assert!(accuracy >= 0.99, "aviator onto its variant 1: {accuracy:.4}");
+}
