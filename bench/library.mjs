@@ -7,13 +7,13 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { REAL, psbTemplates, realFrame } from './library-frames.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const data = path.resolve(root, '../shared/data');
 const out = path.join(root, 'bench/out/library');
 const lunette = path.join(root, 'target/release/lunette');
 const BUILDS = [['native', lunette, []], ['wasm', 'node', [path.join(root, 'scripts/lunette.mjs')]]];
-const REAL = ['eyeglasses', 'plastic-sunglasses', 'sport-b307'];
 
 function run(cmd, args) {
   const start = Date.now();
@@ -22,23 +22,15 @@ function run(cmd, args) {
   return { ...r, wall: (Date.now() - start) / 1000 };
 }
 
-const readSeg = (file) => fs.readFileSync(file, 'utf8').trim().split('\n').map(Number);
-
 fs.rmSync(out, { recursive: true, force: true });
 fs.mkdirSync(out, { recursive: true });
-const psb = [];
-for (let id = 41; id <= 50; id++) {
-  const labels = path.join(out, `psb${id}.seg`);
-  // PSB's front/temple truth is front 0, temple 1: the real frames' temple is 0, front 1.
-  fs.writeFileSync(labels, readSeg(path.join(data, `psb-glasses/semantic/${id}.lab`)).map((l) => 1 - l).join('\n') + '\n');
-  psb.push('--source', path.join(data, `psb-glasses/off/${id}.off`), '--source-labels', labels);
-}
-const real = (name) => ({ mesh: path.join(data, `real-frames/${name}/scene.gltf`), truth: path.join(data, `real-frames/${name}/truth.seg`) });
+const psb = psbTemplates(data, out).flatMap((t) => ['--source', t.mesh, '--source-labels', t.labels]);
+const real = (name) => realFrame(data, name);
 
 const lines = ['', '| build | target (faces) | templates | wall s | carry s | labels as native |', '|---|---|---:|---:|---:|---|'];
 for (const [build, cmd, pre] of BUILDS) {
   for (const name of REAL) {
-    const others = REAL.filter((n) => n !== name).flatMap((n) => ['--source', real(n).mesh, '--source-labels', real(n).truth]);
+    const others = REAL.filter((n) => n !== name).flatMap((n) => ['--source', real(n).mesh, '--source-labels', real(n).labels]);
     const seg = path.join(out, `${build}-${name}.seg`);
     const r = run(cmd, [...pre, 'transfer', ...psb, ...others, '--target', real(name).mesh, '--out', seg, '--timings']);
     const timings = JSON.parse(r.stderr.trim().split('\n').pop());

@@ -9,24 +9,16 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { openPage, root, shared } from '../tests/e2e/harness.mjs';
+import { REAL, psbTemplates, realFrame } from './library-frames.mjs';
 
 const out = path.join(root, 'bench/out/page-library');
 const lunette = path.join(root, 'target/release/lunette');
-const REAL = ['eyeglasses', 'plastic-sunglasses', 'sport-b307'];
 const TARGET = 'plastic-sunglasses';
-const readSeg = (file) => fs.readFileSync(file, 'utf8').trim().split('\n').map(Number);
 
 fs.rmSync(out, { recursive: true, force: true });
 fs.mkdirSync(out, { recursive: true });
-const args = [];
-for (let id = 41; id <= 50; id++) {
-  const labels = path.join(out, `psb${id}.seg`);
-  fs.writeFileSync(labels, readSeg(path.join(shared, `psb-glasses/semantic/${id}.lab`)).map((l) => 1 - l).join('\n') + '\n');
-  args.push('--mesh', path.join(shared, `psb-glasses/off/${id}.off`), '--labels', labels);
-}
-for (const name of REAL.filter((n) => n !== TARGET)) {
-  args.push('--mesh', path.join(shared, `real-frames/${name}/scene.gltf`), '--labels', path.join(shared, `real-frames/${name}/truth.seg`));
-}
+const templates = [...psbTemplates(shared, out), ...REAL.filter((n) => n !== TARGET).map((n) => realFrame(shared, n))];
+const args = templates.flatMap((t) => ['--mesh', t.mesh, '--labels', t.labels]);
 const library = path.join(out, 'library.zip');
 const made = spawnSync(lunette, ['train', ...args, '--names', 'temple,front,lens,nose pad,hardware', '--out', library], { encoding: 'utf8' });
 if (made.status !== 0) throw new Error(`lunette train failed:\n${made.stderr}`);

@@ -73,7 +73,7 @@ function transfer({ templates, key, classes, helperFrom, request }) {
   }
   withSpectrum(prepared, null, 'spectrum');
   const n = transferLibrary.len();
-  const announce = (i) => postMessage({ type: 'carrying', template: i, of: n });
+  const announce = announcer(n);
   if (!(helperFrom > 0 && helperFrom < n)) {
     postTransferred(prepared.transfer_from(transferLibrary, announce), key);
     return;
@@ -86,6 +86,9 @@ function transfer({ templates, key, classes, helperFrom, request }) {
   pending = { request, key, rule, shares: [own] };
   finishShared();
 }
+
+/** Tells the page, before template i of `of` is carried, that it is. */
+const announcer = (of, request) => (i) => postMessage({ type: 'carrying', template: i, of, request });
 
 function postTransferred(out, key) {
   postMessage({ type: 'transferred', labels: out.labels, confidence: out.confidence, seedFaces: out.seedFaces, seedLabels: out.seedLabels, templates: transferLibrary.len(), key });
@@ -107,7 +110,7 @@ function carriedShare({ request, first, count, rule, classes, sums }) {
 
 function carryRest({ request, from, to }) {
   const n = transferLibrary.len();
-  addShare(request, from, () => prepared.carry_share(transferLibrary, from, to, 0, pending.rule, (i) => postMessage({ type: 'carrying', template: i, of: n })));
+  addShare(request, from, () => prepared.carry_share(transferLibrary, from, to, 0, pending.rule, announcer(n)));
 }
 
 function finishShared() {
@@ -143,7 +146,7 @@ function prepareShare({ request, source, spectrum, templates, key, classes, firs
 
 function carryShare({ request, rule }) {
   if (helper.request !== request) return;
-  const announce = (i) => postMessage({ type: 'carrying', template: i, of: helper.total, request });
+  const announce = announcer(helper.total, request);
   const share = helper.mesh.carry_share(helper.library, 0, helper.library.len(), helper.first, rule, announce);
   const sums = Float64Array.from(share.sums());
   const message = { type: 'carried-share', request, first: share.first(), count: share.count(), rule: share.rule(), classes: helper.classes, sums };

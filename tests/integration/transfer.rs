@@ -922,16 +922,18 @@ fn generated_in_pieces(style: lunette::generate::PiecesStyle) -> (lunette::mesh:
     (mesh, classes)
 }
 
+/// `generated_in_pieces`, prepared for segmentation and transfer.
+fn prepared_in_pieces(style: lunette::generate::PiecesStyle) -> (Segmenter, Vec<u32>) {
+    let (mesh, classes) = generated_in_pieces(style);
+    (Segmenter::new(mesh, &Default::default()), classes)
+}
+
 /// The page's bar counts a library's templates: each is announced once, in order, before it is
 /// carried, and announcing them changes no label.
 #[test]
 fn a_transfer_reports_each_template_before_carrying_from_it() {
     use lunette::generate::PiecesStyle;
-    let prepared = |style| {
-        let (mesh, classes) = generated_in_pieces(style);
-        (Segmenter::new(mesh, &Default::default()), classes)
-    };
-    let (a, b, (target, _)) = (prepared(PiecesStyle::Aviator), prepared(PiecesStyle::Round), prepared(PiecesStyle::Rimless));
+    let (a, b, (target, _)) = (prepared_in_pieces(PiecesStyle::Aviator), prepared_in_pieces(PiecesStyle::Round), prepared_in_pieces(PiecesStyle::Rimless));
     let templates = [Template { segmenter: &a.0, labels: &a.1 }, Template { segmenter: &b.0, labels: &b.1 }];
     let mut announced = Vec::new();
     let reported = lunette::transfer::transfer_labels_with(&templates, 5, &target, TransferRule::Auto, &mut |i, n| announced.push((i, n))).unwrap();
@@ -943,11 +945,7 @@ fn a_transfer_reports_each_template_before_carrying_from_it() {
 fn a_library_carried_in_shares_labels_as_it_does_whole() {
     use lunette::generate::PiecesStyle;
     use lunette::transfer::{carry_part, transfer_labels_carried};
-    let prepared = |style| {
-        let (mesh, classes) = generated_in_pieces(style);
-        (Segmenter::new(mesh, &Default::default()), classes)
-    };
-    let (a, b, (target, _)) = (prepared(PiecesStyle::Aviator), prepared(PiecesStyle::Browline), prepared(PiecesStyle::Round));
+    let (a, b, (target, _)) = (prepared_in_pieces(PiecesStyle::Aviator), prepared_in_pieces(PiecesStyle::Browline), prepared_in_pieces(PiecesStyle::Round));
     let templates = [Template { segmenter: &a.0, labels: &a.1 }, Template { segmenter: &b.0, labels: &b.1 }];
     let rule = TransferRule::Auto.resolve(&templates, &target);
     let mut announced = Vec::new();
