@@ -99,7 +99,7 @@ export async function labelFromTemplates() {
 }
 
 /** The bar while templates are carried: how many of the library's have been started, by
- *  either worker. */
+ *  any worker. */
 export function showCarrying(template, of) {
   state.carrying?.add(template);
   const started = state.carrying?.size ?? template + 1;
