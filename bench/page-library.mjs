@@ -8,7 +8,7 @@
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openPage, root, shared } from '../tests/e2e/harness.mjs';
+import { openPage, root, shared, statusWaiter } from '../tests/e2e/harness.mjs';
 import { REAL, psbTemplates, realFrame } from './library-frames.mjs';
 
 const out = path.join(root, 'bench/out/page-library');
@@ -25,12 +25,8 @@ if (made.status !== 0) throw new Error(`lunette train failed:\n${made.stderr}`);
 
 const browser = await openPage();
 const { page } = browser;
-async function status(text, timeout = 600000) {
-  const said = page.getByRole('status').filter({ hasText: text });
-  const alert = page.getByRole('alert');
-  await Promise.race([said.waitFor({ timeout }), alert.waitFor({ timeout })]);
-  if (await alert.isVisible()) throw new Error(`waiting for "${text}", the page says: ${await alert.textContent()}`);
-}
+/** Waits for the status to say `text`; fails with the page's alert if it says something else. */
+const status = statusWaiter(page);
 /** "Label from templates" once: the page's own seconds from the click to the labels, and the labels. */
 async function label() {
   const before = await page.evaluate(() => window.lunette.lastSeconds());

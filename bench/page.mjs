@@ -6,7 +6,7 @@
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openPage, root } from '../tests/e2e/harness.mjs';
+import { openPage, root, statusWaiter } from '../tests/e2e/harness.mjs';
 
 const out = path.join(root, 'bench/out');
 const lunette = path.join(root, 'target/release/lunette');
@@ -28,12 +28,7 @@ function seedsOf(resolution) {
 const browser = await openPage();
 const { page } = browser;
 /** Waits for the status to say `text`; fails with the page's alert if it says something else. */
-async function status(text, timeout = 300000) {
-  const said = page.getByRole('status').filter({ hasText: text });
-  const alert = page.getByRole('alert');
-  await Promise.race([said.waitFor({ timeout }), alert.waitFor({ timeout })]);
-  if (await alert.isVisible()) throw new Error(`waiting for "${text}", the page says: ${await alert.textContent()}`);
-}
+const status = statusWaiter(page);
 /** Seconds from `action` until `done`, as seen from here. */
 async function seconds(action, done) {
   const start = Date.now();

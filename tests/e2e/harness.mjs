@@ -53,3 +53,14 @@ export async function openPage() {
   };
   return { page, url, requests, errors, close };
 }
+
+/** `status(text, timeout)` for `page`: waits for its status to say `text`; fails with the page's
+ *  alert if it says something else first. */
+export function statusWaiter(page) {
+  return async (text, timeout = 300000) => {
+    const said = page.getByRole('status').filter({ hasText: text });
+    const alert = page.getByRole('alert');
+    await Promise.race([said.waitFor({ timeout }), alert.waitFor({ timeout })]);
+    if (await alert.isVisible()) throw new Error(`waiting for "${text}", the page says: ${await alert.textContent()}`);
+  };
+}
