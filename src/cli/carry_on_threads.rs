@@ -1,5 +1,5 @@
 use crate::segment::{SegmentError, Segmenter};
-use crate::transfer::{carry_part, transfer_labels, transfer_labels_carried, Template, TransferRule, Transferred};
+use crate::transfer::{carry_part, CarriedPart, transfer_labels, transfer_labels_carried, Template, TransferRule, Transferred};
 use web_time::Instant;
 
 /// `transfer_labels` with the templates' fits or maps shared among `threads` threads (each
@@ -17,12 +17,7 @@ pub(super) fn transfer_on_threads(templates: &[Template], classes: usize, target
         running.into_iter().map(|t| t.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))).collect::<Result<Vec<_>, _>>()
     })?;
     let carrying = start.elapsed().as_secs_f64();
-    let mut parts = parts.into_iter();
-    let first = parts.next().ok_or(SegmentError::NoTemplates)?;
-    let carried = parts.try_fold(first, |a, b| {
-        let carried = b.templates.clone();
-        a.join(b).ok_or(SegmentError::CarriedPart { carried, templates: templates.len() })
-    })?;
+    let carried = CarriedPart::join_all(parts).ok_or(SegmentError::CarriedPart { carried: 0..0, templates: templates.len() })?;
     let mut out = transfer_labels_carried(templates, classes, target, carried)?;
     out.timings.carry += carrying;
     Ok(out)

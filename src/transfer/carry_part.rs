@@ -36,6 +36,15 @@ impl CarriedPart {
         self.seeds.extend(other.seeds);
         Some(self)
     }
+
+    /// `parts` joined in the library's order (any order given); `None` if there are none or
+    /// they do not follow one another.
+    pub fn join_all(mut parts: Vec<CarriedPart>) -> Option<CarriedPart> {
+        parts.sort_by_key(|p| p.templates.start);
+        let mut parts = parts.into_iter();
+        let first = parts.next()?;
+        parts.try_fold(first, CarriedPart::join)
+    }
 }
 
 /// Carries `templates` (the library's templates from index `first` on) onto `target` (#F welded
@@ -54,7 +63,7 @@ pub fn carry_part(templates: &[Template], first: usize, classes: usize, target: 
                 if matches!(rule, TransferRule::Nearest | TransferRule::Eigen) {
                     seeds.extend(transfer_seeds(t.segmenter, t.labels, target, alignment, rule)?);
                 }
-                aligned_distribution(t, classes, target, &target_lenses, &alignment.0)
+                aligned_distribution(t, classes, target, target_lenses, &alignment.0)
             }
         };
     }
@@ -91,7 +100,7 @@ fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let (kind_s, kind_t) = (t.segmenter.lenses(), target_lenses);
     let split = kind_s.contains(&true) && kind_t.contains(&true);
-    let lens_label = see_through_lens_labels(t.segmenter, t.labels, &kind_s, classes);
+    let lens_label = see_through_lens_labels(t.segmenter, t.labels, kind_s, classes);
     let holders = if split { vec![None; classes] } else { lens_holders(t.segmenter, t.labels, &lens_label, classes) };
     let candidate = |f: usize, k: bool| if split { kind_s[f] == k } else { !lens_label[t.labels[f] as usize] };
     let of_kind = |k: bool| -> Vec<usize> { (0..centroids.len()).filter(|&f| candidate(f, k)).collect() };

@@ -19,7 +19,7 @@ impl CarriedShare {
     /// column).
     #[wasm_bindgen(constructor)]
     pub fn new(first: usize, count: usize, rule: &str, classes: usize, sums: Vec<f64>) -> Result<CarriedShare, JsError> {
-        let rule: TransferRule = rule.parse().map_err(|e: String| JsError::new(&e))?;
+        let rule: TransferRule = rule.parse().map_err(js_error)?;
         if classes == 0 || sums.len() % classes != 0 {
             return Err(JsError::new("the carried labels do not fit their label count"));
         }
@@ -66,7 +66,7 @@ impl SegmentSession {
     /// `offset + from` to `offset + to` of the whole library (a helper's library holds its share
     /// only); `progress(i)` before the whole library's template i.
     pub fn carry_share(&self, library: &TemplateLibrary, from: usize, to: usize, offset: usize, rule: &str, progress: &js_sys::Function) -> Result<CarriedShare, JsError> {
-        let rule: TransferRule = rule.parse().map_err(|e: String| JsError::new(&e))?;
+        let rule: TransferRule = rule.parse().map_err(js_error)?;
         let templates = library.templates();
         let (from, to) = (from.min(templates.len()), to.min(templates.len()));
         let mut report = |i: usize| {
