@@ -81,22 +81,25 @@ fn frame(points: &[Vector3<f64>]) -> (Vector3<f64>, f64, Matrix3<f64>) {
 
 /// What a rigid fit needs of one frame, found once however many frames it is fitted to: its
 /// area-weighted samples, their centroid, RMS radius and principal axes (columns, by
-/// decreasing variance), and the axis across which it mirrors itself, if one.
+/// decreasing variance), the axis across which it mirrors itself, if one, and its upward
+/// direction, where known (a unit 3-vector).
 pub struct FitFrame {
     samples: Samples,
     centroid: Vector3<f64>,
     rms: f64,
     axes: Matrix3<f64>,
     mirror: Option<usize>,
+    up: Option<Vector3<f64>>,
 }
 
 impl FitFrame {
-    /// The fit frame of `mesh` from at most `most` samples.
-    pub fn new(mesh: &TriMesh, most: usize) -> Self {
+    /// The fit frame of `mesh` from at most `most` samples; `up`, the frame's upward direction
+    /// where it is known.
+    pub fn new(mesh: &TriMesh, most: usize, up: Option<Vector3<f64>>) -> Self {
         let samples = samples(mesh, most);
         let (centroid, rms, axes) = frame(&samples.points);
         let mirror = mirror_axis(&samples, centroid, rms, &axes);
-        FitFrame { samples, centroid, rms, axes, mirror }
+        FitFrame { samples, centroid, rms, axes, mirror, up }
     }
 }
 
@@ -131,15 +134,32 @@ pub fn align_frames(template: &FitFrame, target: &FitFrame) -> (Similarity, f64)
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
     // The finalists are ranked both ways: a target may lie snugly on a part of the template
     // (a thin frame turned sideways along another's front) while leaving the rest of it bare.
-    let (sim, _, _) = candidates
+    let finalists: Vec<(Similarity, f64)> = candidates
         .iter()
         .take(FINALISTS)
         .map(|&(start, _)| icp(start, src, dst, &tree, ICP_ITERATIONS))
-        .map(|(sim, r)| (sim, r, r.hypot(back_distance(&sim, src, dst, KEPT))))
-        .min_by(|a, b| a.2.total_cmp(&b.2))
-        .expect("at least 16 candidates were tried");
+        .map(|(sim, r)| (sim, r.hypot(back_distance(&sim, src, dst, KEPT))))
+        .collect();
+    let sim = upright_among_tied(&finalists, template, target).unwrap_or(candidates[0].0);
     // The residual over every sample: how far carried seeds must keep from borders.
     (sim, plane_residual(&sim, src, dst, &tree) / template.rms)
+}
+
+/// Finalists this near the best (relative distance) count as tied.
+const TIED: f64 = 0.01;
+
+/// Of the `finalists` (fits of the target onto the template and their distances), the nearest
+/// that keeps the frames' up directions together among those tied with the best, else the
+/// nearest. Fits within a hair of the best are a front's near-symmetries (a front is nearly
+/// symmetric up and down), which the distance decides by noise.
+fn upright_among_tied(finalists: &[(Similarity, f64)], template: &FitFrame, target: &FitFrame) -> Option<Similarity> {
+    let least = finalists.iter().map(|f| f.1).fold(f64::INFINITY, f64::min);
+    let upright = |sim: &Similarity| match (target.up, template.up) {
+        (Some(t), Some(s)) => (sim.rotation * t).dot(&s) > 0.0,
+        _ => true,
+    };
+    let passed_over = |&(sim, distance): &(Similarity, f64)| !(distance <= least * (1.0 + TIED) && upright(&sim));
+    finalists.iter().min_by(|a, b| passed_over(a).cmp(&passed_over(b)).then(a.1.total_cmp(&b.1))).map(|f| f.0)
 }
 
 /// RMS point-to-plane distance from the samples `src` moved by `sim` to the nearest of `dst`

@@ -1,5 +1,5 @@
 use crate::correspond::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
-use crate::mesh::{folded_temple_pieces, temple_pieces, TriMesh};
+use crate::mesh::{folded_temple_pieces, temple_pieces, temples_up, TriMesh};
 use crate::segment::Segmenter;
 
 /// The fronts' own fit is taken only when it lays them this near (`fit_distance`): PSB fronts
@@ -30,7 +30,11 @@ pub fn align_fronts(template: &Segmenter, target: &Segmenter) -> (Similarity, f6
 /// once per frame: a library's template meets every frame of a catalogue, and a target every
 /// template.
 fn fit_frames(s: &Segmenter) -> &(FitFrame, Option<FitFrame>) {
-    s.fit_frames(|s| (FitFrame::new(&s.mesh.welded.mesh, MAX_SAMPLES), without_temples(s).map(|f| FitFrame::new(&f, FRONT_SAMPLES))))
+    s.fit_frames(|s| {
+        // The temples tell the whole frame's up and its front's.
+        let up = temples_up(&s.mesh, &s.areas);
+        (FitFrame::new(&s.mesh.welded.mesh, MAX_SAMPLES, up), without_temples(s).map(|f| FitFrame::new(&f, FRONT_SAMPLES, up)))
+    })
 }
 
 /// The faces of `s`'s welded mesh (#V×3 positions kept) but those of its pieces shaped as

@@ -980,3 +980,53 @@ fn an_aviator_of_other_proportions_is_labelled_from_the_design() {
     let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
     assert!(accuracy >= 0.99, "aviator onto its variant 1: {accuracy:.4}");
 }
+
+/// A frame's up comes from its temples' ends bending down, whatever the file's axes: upright,
+/// turned upside down and posed, and for frames in one piece (no temple pieces) not at all.
+#[test]
+fn the_temples_ends_tell_a_frames_up() {
+    use lunette::mesh::temples_up;
+    let up_of = |s: &Segmenter| temples_up(&s.mesh, &s.areas);
+    for (s, _) in [eyeglasses(), plastic_sunglasses(), prepared_in_pieces(lunette::generate::PiecesStyle::Rimless)] {
+        let up = up_of(&s).expect("open temple pieces bending down");
+        assert!(up.y > 0.9, "{}: up {up:?}, the file's up being +y", s.mesh.name);
+        let mut turned = s.mesh.clone();
+        turned.welded.mesh.positions.iter_mut().for_each(|p| *p = [-p[0], -p[1], p[2]]);
+        let turned_up = up_of(&Segmenter::new(turned, &Default::default())).unwrap();
+        assert!(turned_up.y < -0.9, "{} upside down: up {turned_up:?}", s.mesh.name);
+        let posed = lunette::evaluate::pose_mesh(&s.mesh);
+        let posed_up = up_of(&Segmenter::new(posed, &Default::default())).unwrap();
+        let expected = posed_direction(&s.mesh, &up);
+        assert!(posed_up.dot(&expected) > 0.9, "{} posed: up {posed_up:?}, {expected:?} expected", s.mesh.name);
+    }
+    let (psb, _) = psb_semantic(41, shared!("psb-glasses/semantic/41.lab"));
+    assert_eq!(up_of(&psb), None, "a frame in one piece has no temple pieces");
+}
+
+/// `direction` turned as `pose_mesh` turns `mesh`.
+fn posed_direction(mesh: &lunette::mesh::LoadedMesh, direction: &nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64> {
+    let mut two = mesh.clone();
+    two.welded.mesh.positions = vec![[0.0; 3], (*direction).into()];
+    let posed = lunette::evaluate::pose_mesh(&two).welded.mesh.positions;
+    (nalgebra::Vector3::from(posed[1]) - nalgebra::Vector3::from(posed[0])).normalize()
+}
+
+/// A front is nearly as alike upside down, so between frames of other designs the fit's up
+/// was decided by noise: the eyeglasses carried the bridge bars of an aviator of other
+/// proportions as nose pads (0.957), upright and posed alike.
+#[test]
+fn a_template_of_another_design_is_fitted_right_side_up() {
+    use lunette::generate::{generate_frame_in_pieces_varied, PiecesStyle};
+    let frame = generate_frame_in_pieces_varied(PiecesStyle::Aviator, 2);
+    let mesh = crate::common::load("f.glb", &lunette::mesh::write_glb_parts(&frame.mesh, &frame.parts));
+    let truth: Vec<u32> = mesh.welded.input_face.iter().map(|&f| frame.classes[f as usize]).collect();
+    let (template, labels) = eyeglasses();
+    let posed = lunette::evaluate::pose_mesh(&mesh);
+    for (name, target) in [("upright", mesh), ("posed", posed)] {
+        let target = Segmenter::new(target, &Default::default());
+        let got = transfer_labels(&[Template { segmenter: &template, labels: &labels }], 5, &target, TransferRule::Auto).unwrap();
+        let accuracy = area_accuracy(&got.labels, &truth, &target.areas);
+        eprintln!("eyeglasses → aviator variant 2 {name}: {accuracy:.4}");
+        assert!(accuracy >= 0.98, "eyeglasses → aviator variant 2 {name}: {accuracy:.4}");
+    }
+}
