@@ -1,4 +1,4 @@
-use super::{carry_part, CarriedPart, drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, place_frame_arms, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, TransferRule};
+use super::{carry_part, CarriedPart, drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, place_frame_arms, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, unmatched_pieces, TransferRule};
 use crate::mesh::mirror_pieces;
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -144,6 +144,9 @@ pub fn transfer_labels_carried(templates: &[Template], classes: usize, target: &
         // A piece carried 2 : 1 (a template's nose pads onto a one-piece front) is still
         // likely right; only one carried nearer half and half is in doubt.
         confidence.iter_mut().zip(clear).for_each(|(c, k)| *c = c.min(k.sqrt()));
+        let unmatched = unmatched_pieces(templates, classes, target, &lenses, &labels);
+        let piece = target.mesh.face_pieces();
+        confidence.iter_mut().enumerate().filter(|&(f, _)| unmatched[piece[f]]).for_each(|(_, c)| *c = c.min(UNMATCHED_CONFIDENCE));
     }
     let timings = TransferTimings { carry, segment, confidence: start.elapsed().as_secs_f64() - carry - segment };
     Ok(Transferred { labels, confidence, seeds, timings, rule })
@@ -202,6 +205,10 @@ fn one_region_everywhere(templates: &[Template], classes: usize) -> Vec<bool> {
     }
     all
 }
+
+/// The confidence at most of a piece unlike any the templates draw as its label
+/// (`unmatched_pieces`).
+const UNMATCHED_CONFIDENCE: f64 = 0.4;
 
 /// A frame is one piece for the spectrum when its largest connected piece holds this share of
 /// its area: the shared real frames' largest pieces hold 0.27–0.58 (docs/transfer.md, "Frames

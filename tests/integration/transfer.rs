@@ -721,6 +721,22 @@ fn a_piece_carried_as_two_labels_alike_is_uncertain() {
     assert!(uncertain <= 0.1, "{uncertain} of the surface uncertain");
 }
 
+/// Pieces the template has nothing like — the eyeglasses' nose pads onto a frame without pads,
+/// the plastic sunglasses' hinges and screws onto frames without hardware — are carried as the
+/// front around them, and must be in doubt (they were all above 0.5 confidence), while the
+/// rest of the frame is not.
+#[test]
+fn pieces_the_template_has_nothing_like_are_uncertain() {
+    let (eyeglasses, plastic, sport) = (eyeglasses(), plastic_sunglasses(), sport_b307());
+    for ((a, la), (c, truth), what) in [(&plastic, &eyeglasses, "plastic sunglasses → eyeglasses"), (&sport, &plastic, "sport-b307 → plastic sunglasses")] {
+        let got = transfer_labels(&[Template { segmenter: a, labels: la }], 5, c, TransferRule::Auto).unwrap();
+        let (wrong, flagged, uncertain) = error_shares(&got.labels, &got.confidence, truth, &c.areas);
+        eprintln!("{what}: {:.4}, {flagged:.2} of the errors below 0.5 confidence, {uncertain:.3} of the surface", 1.0 - wrong);
+        assert!(wrong > 0.005 && flagged >= 0.9, "{what}: {flagged:.2} of the errors ({wrong:.4}) flagged");
+        assert!(uncertain <= 2.0 * wrong + 0.01, "{what}: {uncertain:.3} of the surface uncertain for {wrong:.4} wrong");
+    }
+}
+
 #[test]
 fn a_frames_end_pieces_are_not_hardware_far_smaller_than_them() {
     // Sport B307 with its temples turned 15° outward: its end pieces, where the plastic

@@ -1,0 +1,53 @@
+use super::small_parts_of_pieces::piece_label_areas;
+use super::Template;
+use crate::mesh::LoadedMesh;
+use crate::segment::Segmenter;
+use nalgebra::Vector3;
+
+/// A piece is drawn as a label when the label holds this share of its area.
+const WHOLLY: f64 = 0.9;
+/// Only pieces this small may be unmatched (sizes as `piece_sizes`: nose pads 0.06, hinges
+/// and screws 0.01–0.04, rims 0.3, temples 0.6) ...
+const SMALL: f64 = 0.1;
+/// ... and only when this many times smaller than every template piece drawn as their label.
+const SMALLER: f64 = 2.0;
+
+/// #P flags over `target`'s pieces: the small ones labelled (`labels`, #F; lenses, `lenses`
+/// #F, aside) as a label that no template draws on a piece nearly as small — a frame's nose
+/// pads or hinges carried as the front of a template that has none. Labels no template draws
+/// as a whole piece (frames in one piece) flag nothing.
+pub fn unmatched_pieces(templates: &[Template], classes: usize, target: &Segmenter, lenses: &[bool], labels: &[u32]) -> Vec<bool> {
+    let mut smallest = vec![f64::INFINITY; classes];
+    for t in templates {
+        let held = piece_label_areas(t.segmenter, &vec![false; t.segmenter.areas.len()], t.labels, classes);
+        for (row, size) in held.row_iter().zip(piece_sizes(&t.segmenter.mesh)) {
+            if let Some(c) = (0..classes).find(|&c| row[c] > 0.0 && row[c] >= WHOLLY * row.sum()) {
+                smallest[c] = smallest[c].min(size);
+            }
+        }
+    }
+    let held = piece_label_areas(target, lenses, labels, classes);
+    held.row_iter()
+        .zip(piece_sizes(&target.mesh))
+        .map(|(row, size)| {
+            let most = (0..classes).max_by(|&a, &b| row[a].total_cmp(&row[b]));
+            size <= SMALL && most.is_some_and(|c| row[c] > 0.0 && SMALLER * size < smallest[c])
+        })
+        .collect()
+}
+
+/// #P: each connected piece's size — twice the farthest of its vertices from their mean — as a
+/// share of the whole mesh's; unlike a bounding box's, whatever the frame's pose.
+fn piece_sizes(mesh: &LoadedMesh) -> Vec<f64> {
+    let positions: Vec<Vector3<f64>> = mesh.welded.mesh.positions.iter().map(|&p| Vector3::from(p)).collect();
+    let mut points = vec![Vec::new(); mesh.topology.components];
+    for (v, &piece) in mesh.topology.vertex_component.iter().enumerate() {
+        points[piece as usize].push(positions[v]);
+    }
+    let size = |ps: &[Vector3<f64>]| {
+        let mean = ps.iter().sum::<Vector3<f64>>() / ps.len().max(1) as f64;
+        2.0 * ps.iter().map(|p| (p - mean).norm()).fold(0.0, f64::max)
+    };
+    let whole = size(&positions).max(f64::MIN_POSITIVE);
+    points.iter().map(|ps| size(ps) / whole).collect()
+}
