@@ -6,8 +6,9 @@ use nalgebra::Vector3;
 
 /// A piece is drawn as a label when the label holds this share of its area.
 const WHOLLY: f64 = 0.9;
-/// Only pieces this small may be unmatched (sizes as `piece_sizes`: nose pads 0.06, hinges
-/// and screws 0.01–0.04, rims 0.3, temples 0.6) ...
+/// Only pieces this small may be unmatched (sizes as `piece_sizes`, on the shared real and the
+/// generated frames: nose pads 0.02–0.05, hinges and screws 0.003–0.04, end pieces 0.03–0.10,
+/// a generated temple's wire 0.13) ...
 const SMALL: f64 = 0.1;
 /// ... and only when this many times smaller than every template piece drawn as their label.
 const SMALLER: f64 = 2.0;
