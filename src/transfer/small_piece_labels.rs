@@ -11,7 +11,7 @@ const SMALL_PIECE: f64 = 0.1;
 /// ... is carried onto no target piece longer than this many times the longest of them.
 const LONGER: f64 = 2.0;
 /// A piece is drawn as a label when the label holds this share of its area.
-const WHOLLY: f64 = 0.9;
+pub(super) const WHOLLY: f64 = 0.9;
 
 /// K (`classes`): for each label that every template drawing it draws only as small pieces of
 /// its own (nose pads, screws), the longest a target piece carried as it may be, as a share of

@@ -1,10 +1,10 @@
+use super::arm_pieces::most;
 use super::small_parts_of_pieces::piece_label_areas;
+use super::small_piece_labels::WHOLLY;
 use super::Template;
 use crate::mesh::piece_sizes;
 use crate::segment::Segmenter;
 
-/// A piece is drawn as a label when the label holds this share of its area.
-const WHOLLY: f64 = 0.9;
 /// Only pieces this small may be unmatched (sizes as `piece_sizes`, on the shared real and the
 /// generated frames: nose pads 0.02–0.05, hinges and screws 0.003–0.04, end pieces 0.03–0.10,
 /// a generated temple's wire 0.13) ...
@@ -30,8 +30,8 @@ pub fn unmatched_pieces(templates: &[Template], classes: usize, target: &Segment
     held.row_iter()
         .zip(piece_sizes(&target.mesh))
         .map(|(row, size)| {
-            let most = (0..classes).max_by(|&a, &b| row[a].total_cmp(&row[b]));
-            size <= SMALL && most.is_some_and(|c| row[c] > 0.0 && SMALLER * size < smallest[c])
+            let held: Vec<f64> = row.iter().copied().collect();
+            size <= SMALL && most(&held, &|_| true).is_some_and(|c| SMALLER * size < smallest[c as usize])
         })
         .collect()
 }
