@@ -40,6 +40,7 @@ pub use external::{ExternalFiles, FileMap, NoFiles};
 pub use folded_temple_pieces::folded_temple_pieces;
 pub use front_view::front_view;
 pub use piece_sizes::piece_sizes;
+pub(crate) use principal_spreads::principal_spreads;
 pub use temples_up::temples_up;
 pub use hinge_sides::{hinge_sides, HingeSide};
 pub use lens_faces::lens_faces;

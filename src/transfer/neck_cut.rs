@@ -56,6 +56,12 @@ pub fn neck_cut(mesh: &TriMesh, graph: &FaceGraph, areas: &[f64], region: &[bool
 /// Level-set lengths are averaged over this share of the area either side, against the
 /// tessellation's noise.
 const SMOOTHING: f64 = 0.003;
+/// The thickness of a neck's sides is this percentile of theirs ...
+const SIDE_PERCENTILE: f64 = 0.9;
+/// ... a bridge ends this far up the rise from the neck's thickness to theirs ...
+const RISE: f64 = 0.5;
+/// ... and there is no rise to follow below this ratio (the PSB fronts: 1.12 to 2.05).
+const LEAST_RISE: f64 = 1.05;
 
 impl NeckCut {
     /// The positions (lo, hi) between which the neck stays narrow: the level sets either side
@@ -72,6 +78,28 @@ impl NeckCut {
             hi += 1;
         }
         (self.position[lo], self.position[hi])
+    }
+
+    /// The positions (lo, hi) either side of the cut where `thickness` (per entry of `faces`)
+    /// has risen halfway from the neck's own (its least within `SMOOTHING` of the cut) to the
+    /// side's (the `SIDE_PERCENTILE` of the entries within `reach`). `None` when a side rises
+    /// by less than `LEAST_RISE`, as on a front cut from a sheet of even thickness.
+    pub fn thin_span(&self, thickness: &[f64], reach: f64) -> Option<(f64, f64)> {
+        let offset = |i: usize| self.position[i] - self.at;
+        let neck = (0..self.faces.len()).filter(|&i| offset(i).abs() <= SMOOTHING).map(|i| thickness[i]).fold(f64::INFINITY, f64::min);
+        let end = |side: f64| {
+            let mut entries: Vec<usize> = (0..self.faces.len()).filter(|&i| offset(i) * side > 0.0 && offset(i).abs() <= reach).collect();
+            entries.sort_by(|&a, &b| offset(a).abs().total_cmp(&offset(b).abs()));
+            let mut values: Vec<f64> = entries.iter().map(|&i| thickness[i]).collect();
+            values.sort_by(f64::total_cmp);
+            let rim = *values.get((SIDE_PERCENTILE * (values.len() as f64 - 1.0)) as usize)?;
+            let limit = neck + RISE * (rim - neck);
+            (rim >= LEAST_RISE * neck).then(|| {
+                let last = *entries.last().expect("a side with a percentile has entries");
+                self.position[entries.iter().copied().find(|&i| thickness[i] >= limit).unwrap_or(last)]
+            })
+        };
+        Some((end(-1.0)?, end(1.0)?))
     }
 
     /// `length` averaged over the entries within `share` of the area of each.

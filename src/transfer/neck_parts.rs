@@ -1,4 +1,5 @@
 use super::neck_cut::{neck_cut, NeckCut};
+use super::neck_thickness::neck_thickness;
 use crate::segment::{argmax, Segmenter};
 use crate::spectral::SpectralError;
 use nalgebra::DMatrix;
@@ -78,8 +79,10 @@ pub fn merge_neck_parts(per_template: &[Vec<NeckPart>]) -> Vec<NeckPart> {
 
 /// Moves each neck part of the carried label distribution `p` (#F×K over `target`'s welded
 /// faces) onto the target's own neck: a band across the narrowest cut of the faces carried as
-/// the part or its joins, as far as the neck stays narrow (`NeckCut::narrow_span`), within
-/// three times the part's share of area and no less than half of it. Point maps place a part of a
+/// the part or its joins, as far as the neck stays thin front to back (`NeckCut::thin_span`:
+/// halfway up to its sides' thickness) or, on a front of even thickness, narrow
+/// (`NeckCut::narrow_span`); within three times the part's share of area and no less than half
+/// of it. Point maps place a part of a
 /// few percent of the surface poorly (docs/transfer.md, "The bridge"); the neck itself is
 /// plain in the target's shape.
 pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) {
@@ -87,10 +90,12 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
         let labels = argmax(p);
         let region: Vec<bool> = labels.iter().map(|l| *l == part.label || part.joins.contains(l)).collect();
         let Some(cut) = sweep(neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)) else { continue };
-        // The band runs while the target's neck stays narrow, within bounds set by the
-        // template's share. Its core is the part's for sure; its rim is shared with the joins,
+        // The band runs while the target's neck stays thin (or narrow), within bounds set by
+        // the template's share. Its core is the part's for sure; its rim is shared with the joins,
         // so that the segmentation draws the part's ends.
-        let (lo, hi) = cut.narrow_span(NECK_GROWTH, NECK_REACH * part.share / 2.0);
+        let reach = NECK_REACH * part.share / 2.0;
+        let thickness = neck_thickness(&cut, &target.areas, &target.graph.centroids);
+        let (lo, hi) = cut.thin_span(&thickness, reach).unwrap_or_else(|| cut.narrow_span(NECK_GROWTH, reach));
         let (mid, half) = ((lo + hi) / 2.0, ((hi - lo) / 2.0).max(part.share / 4.0));
         let reach: Vec<f64> = cut.position.iter().map(|&x| (x - mid).abs() / half).collect();
         let band: Vec<bool> = reach.iter().map(|&r| r <= 1.0).collect();

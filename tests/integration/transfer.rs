@@ -193,23 +193,38 @@ fn a_temple_ends_where_the_targets_arm_widens() {
 #[test]
 fn a_bridge_the_maps_lose_is_put_back_on_the_neck() {
     let (a, la) = psb_semantic(42, shared!("psb-glasses/semantic3/42.lab"));
-    let (c, truth) = psb_semantic(45, shared!("psb-glasses/semantic3/45.lab"));
     let parts = neck_parts(&a, &la, 3);
     let found: Vec<(u32, Vec<u32>)> = parts.iter().map(|p| (p.label, p.joins.clone())).collect();
     assert_eq!(found, vec![(2, vec![1])], "the bridge, joining the rims, is 42's only neck");
-    // The carried labels as the point maps leave them: the target's bridge taken by its rims.
+    let iou = bridge_placed(&parts, 45, shared!("psb-glasses/semantic3/45.lab"));
+    assert!(iou[2].unwrap() >= 0.6 && iou[0].unwrap() == 1.0, "IoU {iou:.3?}");
+    let (b, lb) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
+    assert!(neck_parts(&b, &lb, 2).is_empty(), "front and temples are no necks");
+}
+
+#[test]
+fn a_bridge_ends_where_the_front_thickens_into_its_rims() {
+    // 49's neck narrows and widens again in waves along its whole bridge (a level set's length
+    // alone stopped the band at 0.4 of it), but its rims are thicker front to back.
+    let (a, la) = psb_semantic(45, shared!("psb-glasses/semantic3/45.lab"));
+    let iou = bridge_placed(&neck_parts(&a, &la, 3), 49, shared!("psb-glasses/semantic3/49.lab"));
+    assert!(iou[2].unwrap() >= 0.6, "IoU {iou:.3?}");
+}
+
+/// Class IoU (#K) on PSB model `id` of the band `place_necks` lays for `parts` where the point
+/// maps left the bridge (truth label 2) to the rims (label 1).
+fn bridge_placed(parts: &[lunette::transfer::NeckPart], id: u32, lab: &[u8]) -> Vec<Option<f64>> {
+    let (c, truth) = psb_semantic(id, lab);
     let mut p = DMatrix::zeros(truth.len(), 3);
     for (f, &l) in truth.iter().enumerate() {
         p[(f, if l == 2 { 1 } else { l as usize })] = 1.0;
     }
-    place_necks(&c, &mut p, &parts);
+    place_necks(&c, &mut p, parts);
     // The band where the bridge is at least as likely as the rim.
     let labels: Vec<u32> = argmax(&p).iter().enumerate().map(|(f, &l)| if p[(f, 2)] >= 0.5 { 2 } else { l }).collect();
     let iou = class_iou(&labels, &truth, &c.areas, 3);
-    eprintln!("42's bridge placed on 45: IoU {iou:.3?}");
-    assert!(iou[2].unwrap() >= 0.6 && iou[0].unwrap() == 1.0, "IoU {iou:.3?}");
-    let (b, lb) = psb_semantic(42, shared!("psb-glasses/semantic/42.lab"));
-    assert!(neck_parts(&b, &lb, 2).is_empty(), "front and temples are no necks");
+    eprintln!("a bridge placed on {id}: IoU {iou:.3?}");
+    iou
 }
 
 #[test]
