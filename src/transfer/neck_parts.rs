@@ -95,7 +95,8 @@ pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart])
         // so that the segmentation draws the part's ends.
         let reach = NECK_REACH * part.share / 2.0;
         let thickness = neck_thickness(&cut, &target.areas, &target.graph.centroids);
-        let (lo, hi) = cut.thin_span(&thickness, reach).unwrap_or_else(|| cut.narrow_span(NECK_GROWTH, reach));
+        let thin = cut.thin_span(&thickness, reach.max(THIN_REACH));
+        let (lo, hi) = thin.unwrap_or_else(|| cut.narrow_span(NECK_GROWTH, reach));
         let (mid, half) = ((lo + hi) / 2.0, ((hi - lo) / 2.0).max(part.share / 4.0));
         let reach: Vec<f64> = cut.position.iter().map(|&x| (x - mid).abs() / half).collect();
         let band: Vec<bool> = reach.iter().map(|&r| r <= 1.0).collect();
@@ -119,8 +120,10 @@ fn sweep(cut: Result<Option<NeckCut>, SpectralError>) -> Option<NeckCut> {
 const CORE: f64 = 0.75;
 /// The neck's part reaches as far as its level sets stay this narrow relative to the cut ...
 const NECK_GROWTH: f64 = 1.4;
-/// ... and at most this many times the template's half-share from it.
+/// ... and at most this many times the template's half-share from it ...
 const NECK_REACH: f64 = 3.0;
+/// ... or, as far as it stays thin, at least this share of the area from it.
+const THIN_REACH: f64 = 0.05;
 
 /// Sets face f's probability of `label` to `weight`, the rest in proportion to the other labels
 /// it had (all to `fallback` if it had none).
