@@ -62,6 +62,8 @@ const SIDE_PERCENTILE: f64 = 0.9;
 const RISE: f64 = 0.5;
 /// ... and there is no rise to follow below this ratio (the PSB fronts: 1.12 to 2.05).
 const LEAST_RISE: f64 = 1.05;
+/// ... or, as a share of the cut's length, below this (the PSB fronts: 0.029 to 0.19).
+const LEAST_RISE_OF_CUT: f64 = 0.01;
 
 impl NeckCut {
     /// The positions (lo, hi) between which the neck stays narrow: the level sets either side
@@ -83,9 +85,11 @@ impl NeckCut {
     /// The positions (lo, hi) either side of the cut where `thickness` (per entry of `faces`)
     /// has risen halfway from the neck's own (its least within `SMOOTHING` of the cut) to the
     /// side's (the `SIDE_PERCENTILE` of the entries within `reach`). `None` when a side rises
-    /// by less than `LEAST_RISE`, as on a front cut from a sheet of even thickness.
+    /// by less than `LEAST_RISE`, as on a front cut from a sheet of even thickness, or by less
+    /// than `LEAST_RISE_OF_CUT` of the cut's length, as on a sheet with no thickness at all.
     pub fn thin_span(&self, thickness: &[f64], reach: f64) -> Option<(f64, f64)> {
         let offset = |i: usize| self.position[i] - self.at;
+        let least = LEAST_RISE_OF_CUT * self.smoothed_lengths(SMOOTHING)[self.index];
         let neck = (0..self.faces.len()).filter(|&i| offset(i).abs() <= SMOOTHING).map(|i| thickness[i]).fold(f64::INFINITY, f64::min);
         let end = |side: f64| {
             let mut entries: Vec<usize> = (0..self.faces.len()).filter(|&i| offset(i) * side > 0.0 && offset(i).abs() <= reach).collect();
@@ -94,7 +98,7 @@ impl NeckCut {
             values.sort_by(f64::total_cmp);
             let rim = *values.get((SIDE_PERCENTILE * (values.len() as f64 - 1.0)) as usize)?;
             let limit = neck + RISE * (rim - neck);
-            (rim >= LEAST_RISE * neck).then(|| {
+            (rim >= LEAST_RISE * neck && rim - neck >= least).then(|| {
                 let last = *entries.last().expect("a side with a percentile has entries");
                 self.position[entries.iter().copied().find(|&i| thickness[i] >= limit).unwrap_or(last)]
             })

@@ -7,7 +7,7 @@ use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
 use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
-use lunette::transfer::{arm_parts, merge_stray_regions, neck_parts, ArmPart, place_frame_arms, place_necks, transfer_labels, Template, TransferRule};
+use lunette::transfer::{arm_parts, merge_stray_regions, neck_cut, neck_parts, neck_thickness, ArmPart, place_frame_arms, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -209,6 +209,32 @@ fn a_bridge_ends_where_the_front_thickens_into_its_rims() {
     let (a, la) = psb_semantic(45, shared!("psb-glasses/semantic3/45.lab"));
     let iou = bridge_placed(&neck_parts(&a, &la, 3), 49, shared!("psb-glasses/semantic3/49.lab"));
     assert!(iou[2].unwrap() >= 0.6, "IoU {iou:.3?}");
+}
+
+#[test]
+fn a_neck_of_no_thickness_has_no_thin_span() {
+    // A dumbbell cut from a sheet with no thickness (single-sided, as some files draw a flat
+    // front): the neck is found, but there is no rise in thickness to end a bridge at.
+    let kept = |i: usize, j: usize| !(20..40).contains(&i) || (12..18).contains(&j);
+    let corner = |i: usize, j: usize| i * 31 + j;
+    let cells: Vec<(usize, usize)> = (0..60).flat_map(|i| (0..30).map(move |j| (i, j))).filter(|&(i, j)| kept(i, j)).collect();
+    let mut text = format!("OFF\n{} {} 0\n", 61 * 31, 2 * cells.len());
+    for i in 0..=60 {
+        for j in 0..=30 {
+            text += &format!("{} {} 0\n", i as f64 / 20.0, j as f64 / 30.0);
+        }
+    }
+    for (i, j) in cells {
+        let [a, b, c, d] = [corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)];
+        text += &format!("3 {a} {b} {c}\n3 {a} {c} {d}\n");
+    }
+    let s = Segmenter::new(load_mesh("sheet.off", text.as_bytes(), &NoFiles, Default::default()).unwrap(), &Default::default());
+    let region = vec![true; s.areas.len()];
+    let cut = neck_cut(&s.mesh.welded.mesh, &s.graph, &s.areas, &region).unwrap().expect("a dumbbell has a neck");
+    assert!((cut.at - 0.5).abs() < 0.05, "the neck's cut at {}", cut.at);
+    let thickness = neck_thickness(&cut, &s.areas, &s.graph.centroids);
+    assert!(thickness.iter().all(|&t| t.abs() < 1e-9), "a flat sheet has no thickness");
+    assert_eq!(cut.thin_span(&thickness, 0.2), None);
 }
 
 /// Class IoU (#K) on PSB model `id` of the band `place_necks` lays for `parts` where the point
