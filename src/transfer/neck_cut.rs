@@ -84,7 +84,8 @@ impl NeckCut {
 
     /// The positions (lo, hi) either side of the cut where `thickness` (per entry of `faces`)
     /// has risen halfway from the neck's own (its least within `SMOOTHING` of the cut) to the
-    /// side's (the `SIDE_PERCENTILE` of the entries within `reach`). `None` when a side rises
+    /// side's (the `SIDE_PERCENTILE` of the entries within `reach`), or at `reach` if it has
+    /// not by then. `None` when a side rises
     /// by less than `LEAST_RISE`, as on a front cut from a sheet of even thickness, or by less
     /// than `LEAST_RISE_OF_CUT` of the cut's length, as on a sheet with no thickness at all.
     pub fn thin_span(&self, thickness: &[f64], reach: f64) -> Option<(f64, f64)> {

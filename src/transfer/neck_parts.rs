@@ -80,19 +80,19 @@ pub fn merge_neck_parts(per_template: &[Vec<NeckPart>]) -> Vec<NeckPart> {
 /// Moves each neck part of the carried label distribution `p` (#F×K over `target`'s welded
 /// faces) onto the target's own neck: a band across the narrowest cut of the faces carried as
 /// the part or its joins, as far as the neck stays thin front to back (`NeckCut::thin_span`:
-/// halfway up to its sides' thickness) or, on a front of even thickness, narrow
-/// (`NeckCut::narrow_span`); within three times the part's share of area and no less than half
-/// of it. Point maps place a part of a
-/// few percent of the surface poorly (docs/transfer.md, "The bridge"); the neck itself is
-/// plain in the target's shape.
+/// up to halfway from its own thickness to its sides') or, on a front of even thickness,
+/// narrow (`NeckCut::narrow_span`). It reaches at most three times the part's half-share of
+/// area from the cut (a thin neck at least `THIN_REACH`) and no less than half of it. Point maps
+/// place a part of a few percent of the surface poorly (docs/transfer.md, "The bridge"); the
+/// neck itself is plain in the target's shape.
 pub fn place_necks(target: &Segmenter, p: &mut DMatrix<f64>, parts: &[NeckPart]) {
     for part in parts {
         let labels = argmax(p);
         let region: Vec<bool> = labels.iter().map(|l| *l == part.label || part.joins.contains(l)).collect();
         let Some(cut) = sweep(neck_cut(&target.mesh.welded.mesh, &target.graph, &target.areas, &region)) else { continue };
-        // The band runs while the target's neck stays thin (or narrow), within bounds set by
-        // the template's share. Its core is the part's for sure; its rim is shared with the joins,
-        // so that the segmentation draws the part's ends.
+        // The band runs while the target's neck stays thin (or narrow); the template's share
+        // bounds it where the shape says too little. Its core is the part's for sure; its rim
+        // is shared with the joins, so that the segmentation draws the part's ends.
         let reach = NECK_REACH * part.share / 2.0;
         let thickness = neck_thickness(&cut, &target.areas, &target.graph.centroids);
         let thin = cut.thin_span(&thickness, reach.max(THIN_REACH));
