@@ -102,7 +102,8 @@ pub enum Command {
         confidence_out_dir: Option<String>,
         /// auto (fmap for frames in one piece; for frames in many, copy when all mark their lenses
         /// as see-through materials, else aligned: the best measured), fmap (functional map
-        /// between the spectra), aligned (rigid alignment, seeds where the copied labels are
+        /// between the spectra; a target that is a copy of a template, posed, mirrored or
+        /// re-meshed, takes that template's labels face for face), aligned (rigid alignment, seeds where the copied labels are
         /// clear), copy (nearest face of the same kind after rigid alignment), nearest or eigen
         /// (seeds carried after rigid alignment: known to be worse; kept for comparison).
         #[arg(long, default_value = "auto")]

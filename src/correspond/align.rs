@@ -107,42 +107,74 @@ impl FitFrame {
 /// `template` (each `FitFrame::new` with at most `MAX_SAMPLES`, or fewer), and its RMS
 /// point-to-plane residual relative to the template's size.
 pub fn align_frames(template: &FitFrame, target: &FitFrame) -> (Similarity, f64) {
-    let (src, dst) = (&target.samples, &template.samples);
-    let scale = template.rms / target.rms;
-    let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
-    // Bilateral symmetry is the one thing every frame's pose keeps: where both frames show it,
-    // only frames that bring one plane of symmetry onto the other are tried.
-    let keeps_symmetry = |perm: &[usize; 3]| match (target.mirror, template.mirror) {
-        (Some(a), Some(b)) => perm[a] == b,
-        _ => true,
-    };
-    // Every candidate gets a quick, coarse refinement; only the winner a full one.
-    let coarse = Samples {
-        points: src.points.iter().step_by(4).copied().collect(),
-        normals: src.normals.iter().step_by(4).copied().collect(),
-    };
-    let mut candidates: Vec<(Similarity, f64)> = Vec::new();
-    for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]].into_iter().filter(keeps_symmetry) {
-        for signs in 0..8 {
-            let s = Matrix3::from_diagonal(&Vector3::from(std::array::from_fn::<f64, 3, _>(|k| if signs >> k & 1 == 1 { -1.0 } else { 1.0 })));
-            let p = Matrix3::from_columns(&perm.map(|i| template.axes.column(i).into_owned()));
-            let rotation = p * s * target.axes.transpose();
-            let start = Similarity { scale, rotation, translation: template.centroid - rotation * target.centroid * scale };
-            candidates.push(icp(start, &coarse, dst, &tree, COARSE_ITERATIONS));
+    let search = FitSearch::new(template, target);
+    let sim = upright_among_tied(&search.finalists, template, target).unwrap_or(search.coarse_best);
+    (sim, search.residual(&sim))
+}
+
+/// `align_frames` for a target that may be a copy of the template (posed, mirrored,
+/// re-meshed): of the finalists, the one of least residual, which undoes a mirror exactly where
+/// `align_frames` may take the frame's own left–right symmetry, a near-tie.
+pub fn align_copy(template: &FitFrame, target: &FitFrame) -> (Similarity, f64) {
+    let search = FitSearch::new(template, target);
+    let fits = search.finalists.iter().map(|&(sim, _)| (sim, search.residual(&sim)));
+    fits.min_by(|a, b| a.1.total_cmp(&b.1)).unwrap_or((search.coarse_best, search.residual(&search.coarse_best)))
+}
+
+/// Every principal-axis frame of a target tried on a template: the best after a coarse
+/// refinement, and the finalists refined in full with their distances both ways.
+struct FitSearch<'a> {
+    src: &'a Samples,
+    dst: &'a Samples,
+    tree: PointIndex,
+    rms: f64,
+    coarse_best: Similarity,
+    finalists: Vec<(Similarity, f64)>,
+}
+
+impl<'a> FitSearch<'a> {
+    fn new(template: &'a FitFrame, target: &'a FitFrame) -> Self {
+        let (src, dst) = (&target.samples, &template.samples);
+        let scale = template.rms / target.rms;
+        let tree = PointIndex::new(&dst.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>());
+        // Bilateral symmetry is the one thing every frame's pose keeps: where both frames show it,
+        // only frames that bring one plane of symmetry onto the other are tried.
+        let keeps_symmetry = |perm: &[usize; 3]| match (target.mirror, template.mirror) {
+            (Some(a), Some(b)) => perm[a] == b,
+            _ => true,
+        };
+        // Every candidate gets a quick, coarse refinement; only the winner a full one.
+        let coarse = Samples {
+            points: src.points.iter().step_by(4).copied().collect(),
+            normals: src.normals.iter().step_by(4).copied().collect(),
+        };
+        let mut candidates: Vec<(Similarity, f64)> = Vec::new();
+        for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]].into_iter().filter(keeps_symmetry) {
+            for signs in 0..8 {
+                let s = Matrix3::from_diagonal(&Vector3::from(std::array::from_fn::<f64, 3, _>(|k| if signs >> k & 1 == 1 { -1.0 } else { 1.0 })));
+                let p = Matrix3::from_columns(&perm.map(|i| template.axes.column(i).into_owned()));
+                let rotation = p * s * target.axes.transpose();
+                let start = Similarity { scale, rotation, translation: template.centroid - rotation * target.centroid * scale };
+                candidates.push(icp(start, &coarse, dst, &tree, COARSE_ITERATIONS));
+            }
         }
+        candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
+        // The finalists are ranked both ways: a target may lie snugly on a part of the template
+        // (a thin frame turned sideways along another's front) while leaving the rest of it bare.
+        let finalists: Vec<(Similarity, f64)> = candidates
+            .iter()
+            .take(FINALISTS)
+            .map(|&(start, _)| icp(start, src, dst, &tree, ICP_ITERATIONS))
+            .map(|(sim, r)| (sim, r.hypot(back_distance(&sim, src, dst, KEPT))))
+            .collect();
+        FitSearch { src, dst, tree, rms: template.rms, coarse_best: candidates[0].0, finalists }
     }
-    candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
-    // The finalists are ranked both ways: a target may lie snugly on a part of the template
-    // (a thin frame turned sideways along another's front) while leaving the rest of it bare.
-    let finalists: Vec<(Similarity, f64)> = candidates
-        .iter()
-        .take(FINALISTS)
-        .map(|&(start, _)| icp(start, src, dst, &tree, ICP_ITERATIONS))
-        .map(|(sim, r)| (sim, r.hypot(back_distance(&sim, src, dst, KEPT))))
-        .collect();
-    let sim = upright_among_tied(&finalists, template, target).unwrap_or(candidates[0].0);
-    // The residual over every sample: how far carried seeds must keep from borders.
-    (sim, plane_residual(&sim, src, dst, &tree) / template.rms)
+
+    /// The residual over every sample, relative to the template's size: how far carried seeds
+    /// must keep from borders.
+    fn residual(&self, sim: &Similarity) -> f64 {
+        plane_residual(sim, self.src, self.dst, &self.tree) / self.rms
+    }
 }
 
 /// Finalists this near the best (relative distance) count as tied.

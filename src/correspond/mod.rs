@@ -8,11 +8,13 @@ mod label_distribution;
 mod mirror_axis;
 mod nearest_rows;
 mod product;
+mod same_spectrum;
 mod spectral_basis;
 mod spectral_point_map;
 mod wks;
 
-pub use align::{align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
+pub use align::{align_copy, align_frames, fit_distance, FitFrame, Similarity, MAX_SAMPLES};
+pub use same_spectrum::same_spectrum;
 pub use functional_map::{functional_maps, FmapOptions};
 pub use label_distribution::{face_label_distribution, vertex_label_distribution};
 pub use nearest_rows::nearest_rows;

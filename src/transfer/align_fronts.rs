@@ -29,7 +29,7 @@ pub fn align_fronts(template: &Segmenter, target: &Segmenter) -> (Similarity, f6
 /// The fit frames of `s`'s whole welded mesh and of its front alone (`without_temples`), found
 /// once per frame: a library's template meets every frame of a catalogue, and a target every
 /// template.
-fn fit_frames(s: &Segmenter) -> &(FitFrame, Option<FitFrame>) {
+pub(super) fn fit_frames(s: &Segmenter) -> &(FitFrame, Option<FitFrame>) {
     s.fit_frames(|s| {
         // The temples tell the whole frame's up and its front's.
         let up = temples_up(&s.mesh, &s.areas);

@@ -96,7 +96,7 @@ fn spectral_distribution(t: &Template, classes: usize, target: &Segmenter) -> Re
 /// label of the lenses its template's file draws see-through (`lens_labels`; docs/transfer.md,
 /// 2026-12-20): a face nearest such a lens takes the label holding it (`lens_holders`: the
 /// rim, not the nose pad behind it), any other the label of the nearest face of another label.
-fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
+pub(super) fn aligned_distribution(t: &Template, classes: usize, target: &Segmenter, target_lenses: &[bool], sim: &Similarity) -> DMatrix<f64> {
     let centroids = t.segmenter.mesh.welded.mesh.centroids();
     let (kind_s, kind_t) = (t.segmenter.lenses(), target_lenses);
     let split = kind_s.contains(&true) && kind_t.contains(&true);

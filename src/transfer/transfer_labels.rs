@@ -1,4 +1,5 @@
-use super::{carry_part, CarriedPart, drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, place_frame_arms, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, unmatched_pieces, TransferRule};
+use super::carry_part::aligned_distribution;
+use super::{carry_part, copied_template, CarriedPart, Similarity, drawn_labels, drop_small_piece_labels, small_piece_labels, fuse_label_sums, place_frame_arms, arm_parts, arm_pieces, temple_piece_labels, merge_arm_parts, place_arms, whole_lenses, whole_pieces, carried_seeds, merge_neck_parts, merge_stray_regions, one_region_labels, small_parts_of_pieces, symmetric_labels, whole_piece_labels, clear_whole_piece_labels, neck_parts, place_necks, transfer_confidence, unmatched_pieces, TransferRule};
 use crate::mesh::mirror_pieces;
 use crate::evaluate::simulate_seeds;
 use crate::segment::{argmax, Method, SegmentError, Segmenter};
@@ -79,6 +80,11 @@ pub fn transfer_labels_carried(templates: &[Template], classes: usize, target: &
     }
     let CarriedPart { rule, sums: mut p, seeds: carried, .. } = carried;
     let start = Instant::now();
+    if rule == TransferRule::Fmap {
+        if let Some((i, sim)) = copied_template(templates, target) {
+            return Ok(copied_labels(&templates[i], classes, target, &sim, start));
+        }
+    }
     fuse_label_sums(&mut p, &drawn_labels(templates.iter().map(|t| t.labels), classes), templates.len());
     // The rigid rules' lenses and pieces, each made one part (`whole_lenses`, `whole_pieces`).
     let rigid = matches!(rule, TransferRule::Aligned | TransferRule::Copy);
@@ -214,6 +220,20 @@ const UNMATCHED_CONFIDENCE: f64 = 0.4;
 /// its area: the shared real frames' largest pieces hold 0.27–0.58 (docs/transfer.md, "Frames
 /// in many pieces"), every PSB and generated frame 1.
 pub(super) const ONE_PIECE_SHARE: f64 = 0.9;
+
+/// `target` labelled as the copy it is of `template` (`copied_template`, `sim` the fit of the
+/// one onto the other): each face takes the label of the template's face it lies on, with the
+/// seeds a careful user would place on them, for a correction to segment from.
+fn copied_labels(template: &Template, classes: usize, target: &Segmenter, sim: &Similarity, start: Instant) -> Transferred {
+    let p = aligned_distribution(template, classes, target, &[], sim);
+    let labels = argmax(&p);
+    let (per_label, on_border) = COPY_SEEDS;
+    let seeds = simulate_seeds(&target.mesh.welded.mesh, &target.graph, &labels, per_label, on_border);
+    let carry = start.elapsed().as_secs_f64();
+    let confidence = transfer_confidence(&target.graph, target.surface_steps(), &target.areas, &[], &p, &labels);
+    let timings = TransferTimings { carry, segment: 0.0, confidence: start.elapsed().as_secs_f64() - carry };
+    Transferred { labels, confidence, seeds, timings, rule: TransferRule::Copy }
+}
 
 impl TransferRule {
     /// The rule `Auto` stands for on these meshes; any other rule is itself. Frames in one

@@ -7,7 +7,7 @@ use lunette::generate::{generate_frame, subdivide, FrameParams};
 use lunette::mesh::{load_mesh, write_off, NoFiles, TriMesh};
 use lunette::evaluate::{area_accuracy, class_iou, simulate_correction, splay_temples};
 use lunette::segment::{argmax, user_seeds_first, FaceEdge, FaceGraph, Method, Segmenter};
-use lunette::transfer::{arm_parts, merge_stray_regions, neck_cut, neck_parts, neck_thickness, ArmPart, place_frame_arms, place_necks, transfer_labels, Template, TransferRule};
+use lunette::transfer::{arm_parts, copied_template, merge_stray_regions, neck_cut, neck_parts, neck_thickness, ArmPart, place_frame_arms, place_necks, transfer_labels, Template, TransferRule};
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -264,6 +264,23 @@ fn psb_segmentation_transfers_onto_a_posed_remeshed_copy() {
     for ((rule, floor), accuracy) in rules.iter().zip(floors).zip(accuracies) {
         assert!(accuracy >= floor, "{rule:?}: {accuracy}");
     }
+}
+
+#[test]
+fn a_mirrored_copy_takes_its_originals_labels_side_for_side() {
+    // 46's person ended its left and right temples at other places: the maps and a fit among
+    // near-ties may lay the copy's left on the original's right (0.989 so, posed alone).
+    let (s, labels) = psb_semantic(46, shared!("psb-glasses/semantic/46.lab"));
+    let (posed, parent) = pose(&s.mesh.welded.mesh, [0.7, -1.9, 2.4], 3.7, true);
+    let truth: Vec<u32> = parent.iter().map(|&p| labels[p]).collect();
+    let copy = prepare(&posed);
+    let got = transfer_labels(&[Template { segmenter: &s, labels: &labels }], 2, &copy, TransferRule::Auto).unwrap();
+    let accuracy = area_accuracy(&got.labels, &truth, &copy.areas);
+    eprintln!("46 onto its posed, mirrored, subdivided copy: {accuracy:.4} by {:?}", got.rule);
+    assert!(accuracy >= 0.995 && got.rule == TransferRule::Copy, "{accuracy:.4} by {:?}", got.rule);
+    // 47, the frame whose spectrum is nearest 46's, is no copy of it.
+    let (other, other_labels) = psb_semantic(47, shared!("psb-glasses/semantic/47.lab"));
+    assert!(copied_template(&[Template { segmenter: &other, labels: &other_labels }], &copy).is_none());
 }
 
 #[test]
