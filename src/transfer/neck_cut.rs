@@ -92,9 +92,11 @@ impl NeckCut {
         let offset = |i: usize| self.position[i] - self.at;
         let least = LEAST_RISE_OF_CUT * self.smoothed_lengths(SMOOTHING)[self.index];
         let neck = (0..self.faces.len()).filter(|&i| offset(i).abs() <= SMOOTHING).map(|i| thickness[i]).fold(f64::INFINITY, f64::min);
-        let end = |side: f64| {
-            let mut entries: Vec<usize> = (0..self.faces.len()).filter(|&i| offset(i) * side > 0.0 && offset(i).abs() <= reach).collect();
-            entries.sort_by(|&a, &b| offset(a).abs().total_cmp(&offset(b).abs()));
+        // Positions ascend, so each side's entries, nearest the cut first, are a run of them.
+        let within = |i: &usize| offset(*i).abs() <= reach;
+        let before: Vec<usize> = (0..self.position.partition_point(|&x| x < self.at)).rev().take_while(within).collect();
+        let after: Vec<usize> = (self.position.partition_point(|&x| x <= self.at)..self.faces.len()).take_while(within).collect();
+        let end = |entries: &[usize]| {
             let mut values: Vec<f64> = entries.iter().map(|&i| thickness[i]).collect();
             values.sort_by(f64::total_cmp);
             let rim = *values.get((SIDE_PERCENTILE * (values.len() as f64 - 1.0)) as usize)?;
@@ -104,7 +106,7 @@ impl NeckCut {
                 self.position[entries.iter().copied().find(|&i| thickness[i] >= limit).unwrap_or(last)]
             })
         };
-        Some((end(-1.0)?, end(1.0)?))
+        Some((end(&before)?, end(&after)?))
     }
 
     /// `length` averaged over the entries within `share` of the area of each.
