@@ -25,6 +25,11 @@ pub enum MeshError {
     MissingFile(String),
     #[error("glTF: {0}")]
     Gltf(String),
+    /// A required glTF extension that changes geometry and that Lunette does not read.
+    #[error("unsupported glTF extension {name} ({what}), which the file requires; export the file without it")]
+    UnsupportedExtension { name: String, what: &'static str },
+    #[error("glTF: the Draco-compressed geometry of mesh {mesh}, primitive {primitive} could not be decoded ({detail})")]
+    Draco { mesh: usize, primitive: usize, detail: String },
 }
 
 impl MeshError {

@@ -1,4 +1,4 @@
-use super::{read_mesh, Part, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
+use super::{read_mesh_file, Part, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
 
 /// A mesh as every later stage wants it: read, welded, with its topology.
 #[derive(Debug, Clone)]
@@ -10,6 +10,8 @@ pub struct LoadedMesh {
     pub topology: Topology,
     /// The file's named parts (glTF primitives, OBJ objects), over input faces.
     pub parts: Vec<Part>,
+    /// Required glTF extensions passed over because they only concern how the frame looks.
+    pub looks_unread: Vec<String>,
 }
 
 /// What `lunette info` and the page report about a loaded mesh.
@@ -26,6 +28,10 @@ pub struct MeshSummary {
     pub boundary_edges: usize,
     pub nonmanifold_edges: usize,
     pub bbox: BoundingBox,
+    /// Required glTF extensions passed over because they only concern how the frame looks
+    /// (materials, textures, lights): the view draws faces by label whatever they say.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub looks_unread: Vec<String>,
 }
 
 /// Reads, welds and analyses the file `name` with contents `bytes`; `external` supplies the
@@ -36,10 +42,10 @@ pub fn load_mesh(
     external: &dyn ExternalFiles,
     options: ReadOptions,
 ) -> Result<LoadedMesh, MeshError> {
-    let (input, parts) = read_mesh(name, bytes, external, options)?;
-    let welded = weld(&input)?;
+    let file = read_mesh_file(name, bytes, external, options)?;
+    let welded = weld(&file.mesh)?;
     let topology = topology(&welded.mesh);
-    Ok(LoadedMesh { name: name.to_string(), input, welded, topology, parts })
+    Ok(LoadedMesh { name: name.to_string(), input: file.mesh, welded, topology, parts: file.parts, looks_unread: file.looks_unread })
 }
 
 impl LoadedMesh {
@@ -75,6 +81,7 @@ impl LoadedMesh {
             boundary_edges: self.topology.boundary_edges,
             nonmanifold_edges: self.topology.nonmanifold_edges,
             bbox: BoundingBox::of(&mesh.positions).unwrap_or(BoundingBox { min: [0.0; 3], max: [0.0; 3] }),
+            looks_unread: self.looks_unread.clone(),
         }
     }
 }

@@ -49,7 +49,7 @@ pub use mirror_pieces::{mirror_pieces, mirror_plane};
 pub use parts::{part_of_faces, see_through_faces, Part};
 pub use point_index::PointIndex;
 pub use temple_pieces::temple_pieces;
-pub use read::{read_mesh, MeshFormat, ReadOptions};
+pub use read::{read_mesh, read_mesh_file, MeshFile, MeshFormat, ReadOptions};
 pub use read_zip::{read_zip, ReadZipError, MAX_UNPACKED};
 pub use topology::{topology, Topology, NO_FACE};
 pub use touching_pieces::touching_pieces;

@@ -63,6 +63,16 @@ impl Default for ReadOptions {
     }
 }
 
+/// What reading a file gives: #F triangles in file order, the file's named parts over them,
+/// and the extensions it requires that were passed over because they only concern how it
+/// looks (glTF materials, textures, lights; empty for other formats), in file order.
+#[derive(Debug, Clone)]
+pub struct MeshFile {
+    pub mesh: TriMesh,
+    pub parts: Vec<Part>,
+    pub looks_unread: Vec<String>,
+}
+
 /// Reads the mesh in `bytes`, named `name`; `external(uri)` supplies the other files a `.gltf`
 /// refers to. Returns the input triangles in file order, validated (finite, indices in range),
 /// and the file's named parts (one, named after the file, for formats without parts).
@@ -72,27 +82,35 @@ pub fn read_mesh(
     external: &dyn ExternalFiles,
     options: ReadOptions,
 ) -> Result<(TriMesh, Vec<Part>), MeshError> {
+    read_mesh_file(name, bytes, external, options).map(|file| (file.mesh, file.parts))
+}
+
+/// As `read_mesh`, with the required extensions passed over.
+pub fn read_mesh_file(name: &str, bytes: &[u8], external: &dyn ExternalFiles, options: ReadOptions) -> Result<MeshFile, MeshError> {
     if bytes.is_empty() {
         return Err(MeshError::truncated("file", format!("'{name}' is empty (0 bytes)")));
     }
     let format = MeshFormat::detect(name, bytes).ok_or_else(|| MeshError::UnknownFormat(name.to_string()))?;
     let whole = |mesh: TriMesh| {
         let parts = vec![Part { name: name.to_string(), faces: 0..mesh.faces.len(), see_through: false }];
-        (mesh, parts)
+        MeshFile { mesh, parts, looks_unread: Vec::new() }
     };
-    let (mesh, parts) = match format {
-        MeshFormat::Gltf | MeshFormat::Glb => read_gltf(bytes, external)?,
+    let file = match format {
+        MeshFormat::Gltf | MeshFormat::Glb => read_gltf(bytes, external, options.max_faces)?,
         MeshFormat::Off => whole(read_off(bytes)?),
-        MeshFormat::Obj => read_obj(bytes)?,
+        MeshFormat::Obj => {
+            let (mesh, parts) = read_obj(bytes)?;
+            MeshFile { mesh, parts, looks_unread: Vec::new() }
+        }
         MeshFormat::Stl => whole(read_stl(bytes)?),
         MeshFormat::Ply => whole(read_ply(bytes)?),
     };
-    if mesh.faces.len() > options.max_faces {
-        return Err(MeshError::TooLarge { faces: mesh.faces.len(), limit: options.max_faces });
+    if file.mesh.faces.len() > options.max_faces {
+        return Err(MeshError::TooLarge { faces: file.mesh.faces.len(), limit: options.max_faces });
     }
-    mesh.validate()?;
-    if mesh.faces.is_empty() {
+    file.mesh.validate()?;
+    if file.mesh.faces.is_empty() {
         return Err(MeshError::Empty);
     }
-    Ok((mesh, parts))
+    Ok(file)
 }

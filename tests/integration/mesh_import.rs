@@ -72,13 +72,6 @@ fn khronos_samples_load() {
     assert!(engine.summary().components > 1 && engine.summary().faces > 100_000);
 }
 
-#[test]
-fn draco_fails_with_a_clear_error() {
-    let files = FileMap(vec![("2CylinderEngine.bin".into(), shared!("gltf-samples/2CylinderEngine-glTF-Draco/2CylinderEngine.bin").to_vec())]);
-    let err = load_mesh("e.gltf", shared!("gltf-samples/2CylinderEngine-glTF-Draco/2CylinderEngine.gltf"), &files, Default::default()).unwrap_err();
-    assert!(err.to_string().contains("KHR_draco_mesh_compression"), "{err}");
-}
-
 const QUAD_OBJ: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nf 1 2 3 4\nf 1 2 5\n";
 
 #[test]

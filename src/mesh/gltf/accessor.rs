@@ -1,5 +1,6 @@
 //! Bounds-checked accessor reads: strides, every component type, normalisation, sparse.
 
+use super::buffers::view_bytes;
 use crate::mesh::MeshError;
 use gltf::accessor::{DataType, Dimensions};
 
@@ -71,12 +72,7 @@ fn read_strided(
     let size = ty.size();
     let elem = size * dims;
     let stride = view.stride().unwrap_or(elem).max(elem);
-    let buffer = buffers.get(view.buffer().index()).ok_or_else(|| MeshError::Gltf("missing buffer".into()))?;
-    let view_bytes = view
-        .offset()
-        .checked_add(view.length())
-        .and_then(|end| buffer.get(view.offset()..end))
-        .ok_or_else(|| MeshError::truncated("glTF", format!("buffer view {} runs past its buffer", view.index())))?;
+    let view_bytes = view_bytes(buffers, view)?;
     let needed = match count {
         0 => Some(offset),
         _ => (count - 1).checked_mul(stride).and_then(|s| s.checked_add(offset)).and_then(|s| s.checked_add(elem)),
@@ -114,7 +110,8 @@ fn decode(b: &[u8], ty: DataType) -> f64 {
     }
 }
 
-fn normalise(v: f64, ty: DataType) -> f64 {
+/// A normalised integer component `v` of type `ty` as the fraction it stands for.
+pub fn normalise(v: f64, ty: DataType) -> f64 {
     match ty {
         DataType::I8 => (v / 127.0).max(-1.0),
         DataType::U8 => v / 255.0,

@@ -24,6 +24,15 @@ pub fn load(gltf: &gltf::Gltf, external: &dyn ExternalFiles) -> Result<Vec<Vec<u
         .collect()
 }
 
+/// The bytes of buffer view `view` within the loaded `buffers`; an error when it runs past them.
+pub fn view_bytes<'a>(buffers: &'a [Vec<u8>], view: &gltf::buffer::View) -> Result<&'a [u8], MeshError> {
+    let buffer = buffers.get(view.buffer().index()).ok_or_else(|| MeshError::Gltf("missing buffer".into()))?;
+    view.offset()
+        .checked_add(view.length())
+        .and_then(|end| buffer.get(view.offset()..end))
+        .ok_or_else(|| MeshError::truncated("glTF", format!("buffer view {} runs past its buffer", view.index())))
+}
+
 fn resolve_uri(uri: &str, external: &dyn ExternalFiles) -> Result<Vec<u8>, MeshError> {
     if let Some(rest) = uri.strip_prefix("data:") {
         let (_, payload) = rest.split_once(";base64,").ok_or_else(|| MeshError::Gltf("a data URI that is not base64".into()))?;

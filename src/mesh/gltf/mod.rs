@@ -1,37 +1,29 @@
 //! glTF 2.0 (.gltf with embedded or external buffers, and .glb): every triangle primitive of
-//! every mesh reached from the default scene, in world space.
+//! every mesh reached from the default scene, in world space; Draco-compressed ones decoded.
 
 mod accessor;
 mod buffers;
+mod draco;
+mod required_extensions;
+mod validate;
 
-use super::parts::{push_part, Part};
+use super::parts::push_part;
+use super::read::MeshFile;
 use super::text::fan;
 use super::{ExternalFiles, MeshError, TriMesh};
 use accessor::{read_indices, read_positions};
 use gltf::mesh::Mode;
+use required_extensions::looks_only_extensions;
 
-/// Extensions that change nothing about triangle geometry, so files requiring them still load.
-const HARMLESS_EXTENSIONS: &[&str] = &[
-    "KHR_materials_unlit",
-    "KHR_texture_transform",
-    "KHR_materials_pbrSpecularGlossiness",
-    "KHR_mesh_quantization",
-    "EXT_mesh_features",
-];
-
-/// Reads a glTF or GLB from `bytes`; `external(uri)` supplies files the JSON refers to.
-/// Returns the triangles and one part per primitive.
-pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<(TriMesh, Vec<Part>), MeshError> {
+/// Reads a glTF or GLB from `bytes`; `external(uri)` supplies files the JSON refers to. Returns
+/// the triangles, one part per primitive, and the required extensions passed over because they
+/// only concern how the frame looks. A Draco primitive decodes at most `max_faces` faces.
+pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles, max_faces: usize) -> Result<MeshFile, MeshError> {
     let unchecked = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| MeshError::Gltf(e.to_string()))?;
-    if let Some(ext) = unchecked.extensions_required().find(|e| !HARMLESS_EXTENSIONS.contains(e)) {
-        let what = if ext == "KHR_draco_mesh_compression" { " (Draco-compressed geometry)" } else { "" };
-        return Err(MeshError::Unsupported(format!("glTF extension {ext}{what}; export the file without it")));
-    }
+    let looks_unread = looks_only_extensions(unchecked.extensions_required())?;
     check_position_indices(unchecked.document.as_json())?;
-    // Validation checks every cross-reference, which the document accessors otherwise unwrap.
     let blob = unchecked.blob;
-    let document = gltf::Document::from_json(unchecked.document.into_json())
-        .map_err(|e| MeshError::Gltf(format!("invalid file: {e}")))?;
+    let document = validate::validated(unchecked.document.into_json())?;
     let gltf = gltf::Gltf { document, blob };
     let buffers = buffers::load(&gltf, external)?;
     let mut mesh = TriMesh::default();
@@ -39,14 +31,14 @@ pub fn read_gltf(bytes: &[u8], external: &dyn ExternalFiles) -> Result<(TriMesh,
     for (node, world, wrapper) in scene_nodes(&gltf) {
         if let Some(m) = node.mesh() {
             for primitive in m.primitives() {
-                let part = read_primitive(&primitive, &buffers)?;
+                let part = read_primitive(&gltf, &primitive, m.index(), &buffers, max_faces)?;
                 let name = part_name(&node, wrapper.as_deref(), &m, &primitive, parts.len());
                 push_part(&mut parts, name, part.faces.len(), see_through(&primitive.material()));
                 mesh.append(&transformed(part, &world));
             }
         }
     }
-    Ok((mesh, parts))
+    Ok(MeshFile { mesh, parts, looks_unread })
 }
 
 /// "owner (material)": the first telling name of the node, the node wrapping it alone, or its
@@ -126,13 +118,16 @@ fn determinant3(m: &Matrix) -> f64 {
         + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2])
 }
 
-fn read_primitive(primitive: &gltf::Primitive, buffers: &[Vec<u8>]) -> Result<TriMesh, MeshError> {
+fn read_primitive(gltf: &gltf::Gltf, primitive: &gltf::Primitive, mesh: usize, buffers: &[Vec<u8>], max_faces: usize) -> Result<TriMesh, MeshError> {
     let mode = primitive.mode();
     if !matches!(mode, Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan) {
-        return Err(MeshError::Unsupported(format!(
-            "glTF primitive mode {mode:?} (mesh {}): only triangles can be segmented",
-            primitive.index()
-        )));
+        return Err(MeshError::Unsupported(format!("glTF primitive mode {mode:?} (mesh {mesh}): only triangles can be segmented")));
+    }
+    if draco::is_compressed(primitive) {
+        // A Draco stream holds triangles whatever the mode says.
+        let part = draco::read_compressed(gltf, primitive, (mesh, primitive.index()), buffers, max_faces)?;
+        part.validate()?;
+        return Ok(part);
     }
     let position = primitive
         .get(&gltf::Semantic::Positions)
