@@ -10,6 +10,7 @@ import { wireCanvas } from './canvas.js';
 import * as catalogue from './catalogue.js';
 import * as frames from './catalogue-panel.js';
 import { uncertainMask, uncertainPercent } from './confidence.js';
+import { unshownNote } from './unshown.js';
 
 const SAMPLE_RESOLUTION = 120;
 /** As many labels as the core takes (MAX_LABELS in src/segment/seeds.rs). */
@@ -419,7 +420,7 @@ async function openFiles(fileList) {
     const mesh = open_mesh(names, contents);
     await show(mesh, { type: 'open', names, contents });
     warn('');
-    say(`Opened ${mesh.summary().file}.`);
+    say(`Opened ${mesh.summary().file}.${unshownNote(mesh.summary())}`);
     frames.closeCatalogue();
   } catch (error) {
     // The mesh already on screen stays: a bad file must not cost the user their work.

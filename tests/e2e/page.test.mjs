@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { openPage, root, shared } from './harness.mjs';
+import { decodePng, drawnShare } from './png.mjs';
 
 const require = createRequire(import.meta.url);
 const core = require(path.join(root, 'www/pkg-node/lunette.js'));
@@ -17,43 +18,6 @@ before(async () => {
 after(async () => browser?.close());
 
 const stat = (name) => browser.page.locator(`[data-stat="${name}"]`);
-/** Decodes the RGBA pixels of a PNG screenshot (8-bit RGBA or RGB, non-interlaced). */
-function decodePng(buffer) {
-  const zlib = require('node:zlib');
-  let offset = 8;
-  let width = 0, height = 0, channels = 4;
-  const idat = [];
-  while (offset < buffer.length) {
-    const length = buffer.readUInt32BE(offset);
-    const type = buffer.toString('ascii', offset + 4, offset + 8);
-    const data = buffer.subarray(offset + 8, offset + 8 + length);
-    if (type === 'IHDR') { width = data.readUInt32BE(0); height = data.readUInt32BE(4); channels = data[9] === 6 ? 4 : 3; }
-    if (type === 'IDAT') idat.push(data);
-    offset += 12 + length;
-  }
-  const raw = zlib.inflateSync(Buffer.concat(idat));
-  const stride = width * channels;
-  const pixels = new Uint8Array(width * height * 4);
-  const previous = new Uint8Array(stride);
-  const line = new Uint8Array(stride);
-  for (let y = 0; y < height; y++) {
-    const filter = raw[y * (stride + 1)];
-    for (let i = 0; i < stride; i++) {
-      const x = raw[y * (stride + 1) + 1 + i];
-      const a = i >= channels ? line[i - channels] : 0, b = previous[i], c = i >= channels ? previous[i - channels] : 0;
-      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-      const predictor = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][filter];
-      line[i] = (x + predictor) & 255;
-    }
-    for (let i = 0; i < width; i++) {
-      for (let k = 0; k < 3; k++) pixels[4 * (y * width + i) + k] = line[i * channels + k];
-      pixels[4 * (y * width + i) + 3] = 255;
-    }
-    previous.set(line);
-  }
-  return { width, height, pixels };
-}
-
 const number = async (name) => Number((await stat(name).textContent()).replace(/,/g, ''));
 
 test('the sample frame is loaded and its counts are shown', async () => {
@@ -66,15 +30,7 @@ test('the sample frame is loaded and its counts are shown', async () => {
 
 test('the sample frame is drawn: the canvas shows its silhouette', async () => {
   await browser.page.waitForTimeout(500);
-  const png = await browser.page.locator('#view').screenshot();
-  const { width, height, pixels } = decodePng(png);
-  const background = pixels.slice(0, 3);
-  let differing = 0;
-  for (let i = 0; i < width * height; i++) {
-    const d = Math.abs(pixels[4 * i] - background[0]) + Math.abs(pixels[4 * i + 1] - background[1]) + Math.abs(pixels[4 * i + 2] - background[2]);
-    if (d > 30) differing++;
-  }
-  const share = differing / (width * height);
+  const share = drawnShare(decodePng(await browser.page.locator('#view').screenshot()));
   assert.ok(share > 0.05 && share < 0.6, `frame covers ${(100 * share).toFixed(1)} % of the canvas`);
 });
 
