@@ -155,6 +155,23 @@ fn a_broken_draco_stream_is_a_typed_error() {
 }
 
 #[test]
+fn corrupt_draco_streams_decode_or_fail_but_never_panic() {
+    let sheet = wavy_sheet(4);
+    let (stream, id) = draco_stream(&sheet, true);
+    let mut opened = 0;
+    for at in 0..stream.len() {
+        for flip in [0x01u8, 0x80, 0xff] {
+            let mut bad = stream.clone();
+            bad[at] ^= flip;
+            // Whatever a corrupt stream decodes to is validated like any file's triangles.
+            opened += usize::from(open(&gltf_file(&sheet, Some((&bad, id)), json!({}))).is_ok());
+        }
+        assert!(open(&gltf_file(&sheet, Some((&stream[..at], id)), json!({}))).is_err(), "cut at {at}");
+    }
+    assert!(opened < 3 * stream.len(), "some corruptions are caught");
+}
+
+#[test]
 fn the_draco_engine_has_the_faces_of_its_uncompressed_export() {
     use crate::common::shared;
     let bin = shared!("gltf-samples/2CylinderEngine-glTF-Draco/2CylinderEngine.bin");
