@@ -1,4 +1,4 @@
-use super::{read_mesh_file, Part, ExternalFiles, TriMesh, topology, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
+use super::{read_mesh_file, part_of_faces, topology_in_parts, Part, ExternalFiles, TriMesh, weld, BoundingBox, MeshError, ReadOptions, Topology, Welded};
 
 /// A mesh as every later stage wants it: read, welded, with its topology.
 #[derive(Debug, Clone)]
@@ -25,6 +25,8 @@ pub struct MeshSummary {
     /// Named parts of the file (glTF primitives, OBJ objects; 1 for other formats).
     pub parts: usize,
     pub dropped_faces: usize,
+    /// Input faces on the same vertices as another (kept once, labelled alike).
+    pub coincident_faces: usize,
     pub boundary_edges: usize,
     pub nonmanifold_edges: usize,
     pub bbox: BoundingBox,
@@ -44,7 +46,8 @@ pub fn load_mesh(
 ) -> Result<LoadedMesh, MeshError> {
     let file = read_mesh_file(name, bytes, external, options)?;
     let welded = weld(&file.mesh)?;
-    let topology = topology(&welded.mesh);
+    let parts = part_of_faces(&file.parts, welded.input_face.iter().map(|&f| f as usize));
+    let topology = topology_in_parts(&welded.mesh, Some(&parts));
     Ok(LoadedMesh { name: name.to_string(), input: file.mesh, welded, topology, parts: file.parts, looks_unread: file.looks_unread })
 }
 
@@ -78,6 +81,7 @@ impl LoadedMesh {
             components: self.topology.components,
             parts: self.parts.len(),
             dropped_faces: self.welded.dropped_faces(),
+            coincident_faces: self.welded.coincident_faces(),
             boundary_edges: self.topology.boundary_edges,
             nonmanifold_edges: self.topology.nonmanifold_edges,
             bbox: BoundingBox::of(&mesh.positions).unwrap_or(BoundingBox { min: [0.0; 3], max: [0.0; 3] }),

@@ -51,7 +51,7 @@ pub use point_index::PointIndex;
 pub use temple_pieces::temple_pieces;
 pub use read::{read_mesh, read_mesh_file, MeshFile, MeshFormat, ReadOptions};
 pub use read_zip::{read_zip, ReadZipError, MAX_UNPACKED};
-pub use topology::{topology, Topology, NO_FACE};
+pub use topology::{topology, topology_in_parts, Topology, NO_FACE};
 pub use touching_pieces::touching_pieces;
 pub use trimesh::{BoundingBox, TriMesh};
 pub use weld::{weld, Welded};

@@ -17,6 +17,14 @@ pub const NO_FACE: u32 = u32::MAX;
 
 /// Edge-face incidence, components, boundary and non-manifold edge counts of `mesh`.
 pub fn topology(mesh: &TriMesh) -> Topology {
+    topology_in_parts(mesh, None)
+}
+
+/// As [`topology`], with `parts` (#F, the file's part of each face) pairing faces across a
+/// non-manifold edge: where exactly two faces of one part meet there, they are neighbours.
+/// A mesh present twice at one place (two primitives welded together) then stays two
+/// surfaces, each whole, instead of falling apart at every edge the copies share.
+pub fn topology_in_parts(mesh: &TriMesh, parts: Option<&[u32]>) -> Topology {
     // (min vertex, max vertex, face, corner) sorted so that faces sharing an edge are adjacent.
     let mut edges: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(mesh.faces.len() * 3);
     for (f, face) in mesh.faces.iter().enumerate() {
@@ -35,11 +43,29 @@ pub fn topology(mesh: &TriMesh) -> Topology {
                 face_neighbours[e0.2 as usize][e0.3 as usize] = e1.2;
                 face_neighbours[e1.2 as usize][e1.3 as usize] = e0.2;
             }
-            _ => nonmanifold_edges += 1,
+            run => {
+                nonmanifold_edges += 1;
+                if let Some(parts) = parts {
+                    pair_within_parts(run, parts, &mut face_neighbours);
+                }
+            }
         }
     }
     let (vertex_component, components) = vertex_components(mesh);
     Topology { face_neighbours, vertex_component, components, boundary_edges, nonmanifold_edges }
+}
+
+/// Pairs the faces of `run` (one edge's faces) that are the only two of their part there.
+fn pair_within_parts(run: &[(u32, u32, u32, u8)], parts: &[u32], face_neighbours: &mut [[u32; 3]]) {
+    for (i, e0) in run.iter().enumerate() {
+        let same: Vec<&(u32, u32, u32, u8)> = run.iter().filter(|e| parts[e.2 as usize] == parts[e0.2 as usize]).collect();
+        if let [a, b] = same[..] {
+            if a.2 == e0.2 && run[i + 1..].iter().any(|e| e.2 == b.2) {
+                face_neighbours[a.2 as usize][a.3 as usize] = b.2;
+                face_neighbours[b.2 as usize][b.3 as usize] = a.2;
+            }
+        }
+    }
 }
 
 /// Labels each vertex with its connected component; unreferenced vertices are their own.

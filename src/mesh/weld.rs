@@ -9,7 +9,9 @@ pub struct Welded {
     pub mesh: TriMesh,
     /// #F_clean: the input face each clean face came from.
     pub input_face: Vec<u32>,
-    /// #F_input: the clean face of each input face, `None` where it was dropped.
+    /// #F_input: the clean face of each input face, `None` where it was dropped. Input faces
+    /// on the same three welded vertices (a mesh present several times at one place, a sheet
+    /// drawn from both sides) share one clean face.
     pub clean_face: Vec<Option<u32>>,
     /// #V_input: the clean vertex each input vertex became, `u32::MAX` where none uses it.
     pub clean_vertex: Vec<u32>,
@@ -22,6 +24,12 @@ impl Welded {
 
     pub fn dropped_faces(&self) -> usize {
         self.clean_face.iter().filter(|f| f.is_none()).count()
+    }
+
+    /// How many input faces lie on the vertices of another, earlier one (and share its clean
+    /// face).
+    pub fn coincident_faces(&self) -> usize {
+        self.clean_face.iter().flatten().count() - self.input_face.len()
     }
 
     /// Per-input-face values from per-clean-face `values`: a dropped face takes the value of a
@@ -59,7 +67,9 @@ pub const WELD_TOLERANCE: f64 = 1e-6;
 pub const MIN_RELATIVE_AREA: f64 = 1e-14;
 
 /// Merges vertices of `input` closer than `WELD_TOLERANCE`×diagonal, drops faces that become
-/// degenerate (repeated vertex, zero area) and vertices no face uses.
+/// degenerate (repeated vertex, zero area) and vertices no face uses, and keeps one face of
+/// each set on the same three vertices (whatever their winding): copies of a face would make
+/// every edge they share non-manifold and split the surface apart.
 pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
     let bbox = BoundingBox::of(&input.positions).ok_or(MeshError::Empty)?;
     let diag = bbox.diagonal();
@@ -71,6 +81,7 @@ pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
     let mut mesh = TriMesh::default();
     let mut input_face = Vec::new();
     let mut clean_face = vec![None; input.faces.len()];
+    let mut seen: HashMap<[u32; 3], u32> = HashMap::new();
     for (f, face) in input.faces.iter().enumerate() {
         let [a, b, c] = face.map(|i| merged[i as usize]);
         if a == b || b == c || a == c {
@@ -80,6 +91,13 @@ pub fn weld(input: &TriMesh) -> Result<Welded, MeshError> {
         if norm(cross(sub(pb, pa), sub(pc, pa))) <= min_double_area {
             continue;
         }
+        let mut key = [a, b, c];
+        key.sort_unstable();
+        if let Some(&same) = seen.get(&key) {
+            clean_face[f] = Some(same);
+            continue;
+        }
+        seen.insert(key, mesh.faces.len() as u32);
         let ids = [a, b, c].map(|i| {
             if used[i as usize] == u32::MAX {
                 used[i as usize] = mesh.positions.len() as u32;

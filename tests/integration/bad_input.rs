@@ -95,7 +95,13 @@ fn duplicate_faces_and_nonmanifold_fans_segment() {
     m.positions.push([0.5, -1.0, 0.0]);
     m.faces.push([0, 1, 4]); // third face on edge 0–1: non-manifold
     let labels = segment_all(&m, &[(0, 0), (3, 1)], 2);
-    assert_eq!(labels.len(), 6);
+    // The duplicate shares its original's welded face, so it is labelled as that one is.
+    assert_eq!(labels.len(), 5);
+    let loaded = load("m.off", write_off(&m).as_bytes()).unwrap();
+    assert_eq!(loaded.welded.clean_face[4], loaded.welded.clean_face[0]);
+    assert_eq!(loaded.welded.coincident_faces(), 1);
+    let per_input = loaded.to_input_faces(&labels, u32::MAX);
+    assert_eq!((per_input.len(), per_input[4]), (6, per_input[0]));
 }
 
 #[test]
