@@ -155,6 +155,22 @@ pub enum Command {
         /// STL export of the same frame holds it.
         #[arg(long = "one-part")]
         one_part: bool,
+        /// Score the clicking user instead: one click per true part, then one in the largest
+        /// wrong region each time; clicks to 95 % and 98 % right, the largest fall.
+        #[arg(long)]
+        clicks: bool,
+        /// How labels follow a click: local (the labels on screen kept where the click does
+        /// not compete, as the page does) or full (segmented again from every click).
+        #[arg(long, default_value = "local")]
+        following: String,
+        /// The default method without these stages (comma-separated: mirrored-seeds, cores,
+        /// lens-kinds, second-band, merge-seedless, part-fragments, part-labels, part-owners),
+        /// for ablations.
+        #[arg(long, default_value = "")]
+        without: String,
+        /// How far a click reaches (a multiple of its depth in its region), for tuning.
+        #[arg(long = "click-reach")]
+        click_reach: Option<f64>,
     },
     /// Score transfer between the models of a folder against their truth (PSB layout:
     /// DIR/off/ID.off, DIR/TRUTH/ID.lab; or DIR/ID/scene.gltf (or .glb) with DIR/ID/truth.seg): each model

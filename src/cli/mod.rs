@@ -4,6 +4,7 @@
 mod args;
 mod carry_on_threads;
 mod eval;
+mod eval_clicks;
 mod eval_transfer;
 mod generate;
 mod segment;
@@ -42,7 +43,14 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
     };
     let result = match cli.command {
         Command::Info { meshes } => info::run(&meshes, io),
-        Command::Eval { dir, methods, budgets, models, one_part } => eval_command(&dir, &methods, &budgets, models.as_deref(), one_part, io),
+        Command::Eval { dir, methods, budgets, models, one_part, clicks: false, without, .. } => {
+            crate::segment::Stages::without(&without).and_then(|stages| eval_command(&dir, &methods, &budgets, models.as_deref(), one_part, stages, io))
+        }
+        Command::Eval { dir, methods, models, one_part, following, without, click_reach, .. } => {
+            let mut tuning = crate::segment::FollowTuning::default();
+            tuning.reach = click_reach.unwrap_or(tuning.reach);
+            crate::segment::Stages::without(&without).and_then(|stages| eval_clicks_command(&dir, &methods, models.as_deref(), one_part, &following, (stages, tuning), io))
+        }
         Command::EvalTransfer { dir, truth, rules, verbose, corrections, templates, score_as, splay, opaque_lenses, posed, one_part, split_at_truth } => {
             let altered = eval_transfer::Alterations { splay, opaque_lenses, posed, one_part, split_at_truth };
             eval_transfer_command(&dir, &truth, &rules, verbose, corrections, templates.as_deref().map(|t| (t, score_as)), altered, io)
@@ -82,8 +90,8 @@ pub fn run(args: &[String], io: &mut dyn Io) -> i32 {
 pub(crate) fn frame_file(dir: &str, id: &str, io: &mut dyn Io) -> Result<String, String> {
     let folder = format!("{dir}/{id}");
     let entries = io.list_dir(&folder)?;
-    let name = ["scene.gltf", "scene.glb"].into_iter().find(|n| entries.iter().any(|e| e == n));
-    name.map(|n| format!("{folder}/{n}")).ok_or_else(|| format!("{folder}: no scene.gltf or scene.glb"))
+    let name = ["scene.gltf", "scene.glb", "model.glb", "model.gltf"].into_iter().find(|n| entries.iter().any(|e| e == n));
+    name.map(|n| format!("{folder}/{n}")).ok_or_else(|| format!("{folder}: no scene.gltf, scene.glb or model.glb"))
 }
 
 /// Reads and loads the mesh at `path`, finding a `.gltf`'s buffers beside it.
@@ -127,7 +135,7 @@ impl crate::mesh::ExternalFiles for Siblings<'_> {
     }
 }
 
-fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Option<&[String]>, one_part: bool, io: &mut dyn Io) -> Result<(), String> {
+fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Option<&[String]>, one_part: bool, stages: crate::segment::Stages, io: &mut dyn Io) -> Result<(), String> {
     let methods: Vec<crate::segment::Method> = methods.iter().map(|m| m.parse().map_err(|e| format!("{e}"))).collect::<Result<_, String>>()?;
     let budgets: Vec<(usize, usize)> = budgets
         .iter()
@@ -136,7 +144,17 @@ fn eval_command(dir: &str, methods: &[String], budgets: &[String], models: Optio
             Ok((per.parse().map_err(|_| format!("bad budget '{b}'"))?, border.parse().map_err(|_| format!("bad budget '{b}'"))?))
         })
         .collect::<Result<_, String>>()?;
-    eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models, one_part }, io)
+    eval::run(&eval::EvalArgs { dir, methods: &methods, budgets: &budgets, models, one_part, stages }, io)
+}
+
+fn eval_clicks_command(dir: &str, methods: &[String], models: Option<&[String]>, one_part: bool, following: &str, (stages, tuning): (crate::segment::Stages, crate::segment::FollowTuning), io: &mut dyn Io) -> Result<(), String> {
+    let methods: Vec<crate::segment::Method> = methods.iter().map(|m| m.parse().map_err(|e| format!("{e}"))).collect::<Result<_, String>>()?;
+    let following = match following {
+        "local" => crate::evaluate::Following::Local,
+        "full" => crate::evaluate::Following::Full,
+        other => return Err(format!("--following '{other}': local or full")),
+    };
+    eval_clicks::run(&eval_clicks::ClickArgs { dir, methods: &methods, models, one_part, following, stages, tuning }, io)
 }
 
 #[allow(clippy::too_many_arguments)]

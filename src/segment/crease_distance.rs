@@ -41,11 +41,33 @@ pub fn crease_distance(steps: &CreaseSteps, sources: &[usize]) -> Vec<f64> {
 /// `limit`; infinite for the rest. A band around borders needs no more, and finding it so
 /// leaves the rest of the surface unsearched.
 pub fn crease_distance_within(steps: &CreaseSteps, sources: &[usize], limit: f64) -> Vec<f64> {
+    let starts: Vec<(usize, f64)> = sources.iter().map(|&f| (f, 0.0)).collect();
+    dijkstra(steps, &starts, limit, |_| true)
+}
+
+/// Distance (#F) along `steps` from `starts` (face, the distance it starts at, which may be
+/// below zero) for the faces at `limit` or nearer, infinite for the rest: several searches
+/// with their own reach, as one.
+pub fn crease_distance_from(steps: &CreaseSteps, starts: &[(usize, f64)], limit: f64) -> Vec<f64> {
+    dijkstra(steps, starts, limit.next_up(), |_| true)
+}
+
+/// Distance (#F) from the nearest of `sources` along `steps` over paths that stay on faces
+/// flagged in `inside` (#F); infinite elsewhere. What a click may change is searched, not the
+/// whole surface.
+pub fn crease_distance_inside(steps: &CreaseSteps, sources: &[usize], inside: &[bool]) -> Vec<f64> {
+    let starts: Vec<(usize, f64)> = sources.iter().map(|&f| (f, 0.0)).collect();
+    dijkstra(steps, &starts, f64::INFINITY, |g| inside[g])
+}
+
+fn dijkstra(steps: &CreaseSteps, starts: &[(usize, f64)], limit: f64, allowed: impl Fn(usize) -> bool) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; steps.offsets.len() - 1];
     let mut heap = BinaryHeap::new();
-    for &f in sources {
-        dist[f] = 0.0;
-        heap.push(Reverse((Ordered(0.0), f)));
+    for &(f, d) in starts {
+        if d < dist[f] {
+            dist[f] = d;
+            heap.push(Reverse((Ordered(d), f)));
+        }
     }
     while let Some(Reverse((Ordered(d), f))) = heap.pop() {
         if d >= limit {
@@ -56,7 +78,7 @@ pub fn crease_distance_within(steps: &CreaseSteps, sources: &[usize], limit: f64
         }
         for &(g, cost) in steps.from(f) {
             let (g, next) = (g as usize, d + cost);
-            if next < dist[g] {
+            if next < dist[g] && allowed(g) {
                 dist[g] = next;
                 heap.push(Reverse((Ordered(next), g)));
             }

@@ -43,13 +43,3 @@ fn root(parent: &mut [u32], mut x: u32) -> u32 {
     x
 }
 
-/// The faces of each connected region of one part (`part`, #F) and one label (`labels`, #F)
-/// over `graph`, with each face's region (#F).
-pub fn part_label_regions(graph: &FaceGraph, part: &[u32], labels: &[u32]) -> (Vec<Vec<usize>>, Vec<u32>) {
-    let classes = labels.iter().map(|&l| l + 1).max().unwrap_or(0);
-    let keys: Vec<u32> = (0..labels.len()).map(|f| part[f] * classes + labels[f]).collect();
-    let (region, count) = label_regions(graph, &keys);
-    let mut members = vec![Vec::new(); count];
-    (0..labels.len()).for_each(|f| members[region[f] as usize].push(f));
-    (members, region)
-}

@@ -1,4 +1,4 @@
-use super::{crease_distance, CreaseSteps, FaceGraph};
+use super::{crease_distance, crease_distance_inside, CreaseSteps, FaceGraph};
 use crate::mesh::trimesh::{norm, sub};
 
 /// A crease costs as much as this share of √(surface area) of detour: enough to keep a core on
@@ -76,4 +76,19 @@ fn spread(centroids: &[[f64; 3]], faces: &[usize]) -> f64 {
         faces.iter().filter(|&&g| g != f).map(|&g| norm(sub(centroids[f], centroids[g]))).fold(f64::INFINITY, f64::min)
     };
     faces.iter().map(nearest).sum::<f64>() / faces.len() as f64
+}
+
+/// The faces of `within` (#F flags) whose nearest seed of `seeds` (face, label) by crease
+/// distance along `steps`, over the faces of `search` (#F flags), is 1/`NEARER` times nearer
+/// than the nearest seed of another label, with that seed's label (seeds included). Distances
+/// are not scaled by the seeds' spread: a click far from its label's other seeds would
+/// otherwise reach over every other label's.
+pub fn plain_cores(steps: &CreaseSteps, seeds: &[(usize, u32)], classes: usize, search: &[bool], within: &[bool]) -> Vec<(usize, u32)> {
+    let distances: Vec<Vec<f64>> = (0..classes as u32)
+        .map(|label| {
+            let own: Vec<usize> = seeds.iter().filter(|s| s.1 == label && search[s.0]).map(|s| s.0).collect();
+            if own.is_empty() { vec![f64::INFINITY; within.len()] } else { crease_distance_inside(steps, &own, search) }
+        })
+        .collect();
+    cores_from_distances(&distances, &[]).into_iter().filter(|&(f, _)| within[f]).collect()
 }

@@ -1,9 +1,9 @@
-use super::{argmax, changes_near_seeds, confine_part_labels, core_steps, face_graph, face_parts, file_parts, keep_parts_to_their_label, label_part_fragments, label_unreached, merge_seedless_regions, PieceStructure, with_mirrored_seeds, nearest_seed_cores, outside_border_band, random_walk, shorten_borders};
-use super::{CreaseSteps, FaceGraph, Method, Reflection, SegmentError};
+use super::{argmax, changes_near_seeds, face_graph, face_parts, file_parts, merge_seedless_regions, random_walk};
+use super::{CreaseSteps, FollowTuning, Stages, FaceGraph, Method, Reflection, SegmentError};
 use super::{user_seeds_first, USER_SEED_RADIUS, CREASE_CONVEX_FACTOR, LAI_CONVEX_FACTOR};
 use crate::features::abs_eigenfunctions;
 use crate::learn::{Mlp, MlpOptions};
-use crate::mesh::{lens_faces, mirror_pieces, LoadedMesh};
+use crate::mesh::{lens_faces, LoadedMesh};
 use crate::correspond::{FitFrame, SpectralBasis};
 use crate::spectral::{spectrum, Eigen, EigsOptions, Progress};
 use nalgebra::DMatrix;
@@ -11,13 +11,6 @@ use std::sync::OnceLock;
 
 /// The share of each label's faces that seed the second walk (crease-walk, trained models).
 const CORE_FRACTION: f64 = 0.1;
-/// λ of the graph cut, the price of border length: the best at 3 seeds per part
-/// (docs/segmentation.md, "The constants' own measurements").
-const BORDER_COST: f64 = 0.25;
-/// Half-width of the band around the first borders that is walked and cut again, as a share of
-/// √(surface area): wide enough to let a border move to its crease, narrow enough to keep what
-/// the first pass settled (docs/segmentation.md, "The constants' own measurements").
-const SECOND_BAND: f64 = 0.03;
 
 /// The report's MLP as trained on one mesh's seeds: inputs left in their [0, 1] and weights
 /// held small, as few seeds cannot pin 12,500 weights (docs/segmentation.md, "The constants'
@@ -31,28 +24,32 @@ fn report_mlp() -> MlpOptions {
 /// again is fast). The default method never needs the spectrum.
 pub struct Segmenter {
     pub mesh: LoadedMesh,
-    eigen: OnceLock<Eigen>,
-    options: EigsOptions,
+    pub(super) eigen: OnceLock<Eigen>,
+    pub(super) options: EigsOptions,
     /// The crease-aware face graph the default method walks on.
     pub graph: FaceGraph,
     pub areas: Vec<f64>,
-    lai_graph: OnceLock<FaceGraph>,
-    abs_features: OnceLock<DMatrix<f64>>,
+    pub(super) lai_graph: OnceLock<FaceGraph>,
+    pub(super) abs_features: OnceLock<DMatrix<f64>>,
     /// `graph` as Dijkstra steps: with the cores' crease detour, and plain surface lengths.
-    core_steps: OnceLock<CreaseSteps>,
-    surface_steps: OnceLock<CreaseSteps>,
-    basis: OnceLock<SpectralBasis>,
+    pub(super) core_steps: OnceLock<CreaseSteps>,
+    pub(super) surface_steps: OnceLock<CreaseSteps>,
+    pub(super) basis: OnceLock<SpectralBasis>,
     /// #F: each face's part as the part rules see it (`face_parts`).
-    parts: Vec<u32>,
+    pub(super) parts: Vec<u32>,
     /// Per piece, its mirror image (`mirror_pieces`), found when a piece goes unreached.
-    mirrors: OnceLock<Vec<Option<usize>>>,
+    pub(super) mirrors: OnceLock<Vec<Option<usize>>>,
     /// #F: whether each face is in a lens (`lens_faces`), found when a piece is not reached.
-    lenses: OnceLock<Vec<bool>>,
+    pub(super) lenses: OnceLock<Vec<bool>>,
     /// The frame's plane of symmetry, found when seeds are mirrored onto unseeded pieces.
-    reflection: OnceLock<Reflection>,
+    pub(super) reflection: OnceLock<Reflection>,
     /// The rigid fit's frames of the whole mesh and of its front, found when a transfer by
     /// alignment first needs them.
-    fits: OnceLock<(FitFrame, Option<FitFrame>)>,
+    pub(super) fits: OnceLock<(FitFrame, Option<FitFrame>)>,
+    /// The default method's stages in use.
+    pub stages: Stages,
+    /// How labels follow a click.
+    pub follow: FollowTuning,
 }
 
 impl Segmenter {
@@ -65,7 +62,7 @@ impl Segmenter {
         let parts = face_parts(&mesh, file);
         let areas = mesh.welded.mesh.face_areas();
         let options = *options;
-        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), lenses: OnceLock::new(), reflection: OnceLock::new(), fits: OnceLock::new() }
+        Segmenter { mesh, eigen: OnceLock::new(), options, graph, areas, lai_graph: OnceLock::new(), abs_features: OnceLock::new(), core_steps: OnceLock::new(), surface_steps: OnceLock::new(), basis: OnceLock::new(), parts, mirrors: OnceLock::new(), lenses: OnceLock::new(), reflection: OnceLock::new(), fits: OnceLock::new(), stages: Stages::ALL, follow: FollowTuning::default() }
     }
 
     /// As [`Segmenter::new`], with the spectrum computed now, reporting to `progress`.
@@ -143,7 +140,7 @@ impl Segmenter {
     /// landed across a border, and growing it spreads the mistake (docs/segmentation.md, "The
     /// constants' own measurements").
     pub fn segment_carried(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes))
+        self.unless_trivial(seeds, classes, || self.shorten_from_cores(seeds, seeds, classes, false))
     }
 
     /// Labels (#F welded faces) for a transferred result the user corrected: `method` from the
@@ -192,52 +189,6 @@ impl Segmenter {
                 self.walk_from_cores(&first, seeds, classes)?
             }
         };
-        Ok(labels)
-    }
-
-    /// The default method: a crease-aware walk from the seeds grown over the faces clearly
-    /// nearest them, borders made short by a graph cut, seedless islands merged; then the same
-    /// again across a thin band around those borders from every face outside it.
-    fn walk_and_shorten(&self, seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let seeds = &self.with_mirrored_seeds(seeds);
-        let steps = self.core_steps.get_or_init(|| core_steps(&self.graph, &self.areas));
-        let cores = nearest_seed_cores(&self.graph, steps, &self.areas, seeds, classes);
-        let mut labels = self.shorten_from_cores(&cores, seeds, classes)?;
-        label_part_fragments(&self.graph, &self.parts, &self.areas, seeds, &mut labels);
-        confine_part_labels(&self.graph, &self.parts, seeds, &mut labels);
-        keep_parts_to_their_label(&self.graph, &self.parts, seeds, &mut labels);
-        Ok(labels)
-    }
-
-    /// `seeds` and their mirror images on the pieces no seed is on (`with_mirrored_seeds`); a
-    /// frame in one piece has none.
-    fn with_mirrored_seeds(&self, seeds: &[(usize, u32)]) -> Vec<(usize, u32)> {
-        if self.mesh.topology.components < 2 {
-            return seeds.to_vec();
-        }
-        let reflection = self.reflection.get_or_init(|| Reflection::new(&self.mesh.welded.mesh, &self.areas));
-        with_mirrored_seeds(reflection, &self.graph.centroids, &self.mesh.face_pieces(), seeds)
-    }
-
-    /// The default method from `cores` on: walk and cut, then again across the border band.
-    fn shorten_from_cores(&self, cores: &[(usize, u32)], seeds: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let first = self.walk_and_cut(cores, classes)?;
-        // The first walk starts from small cores and leans towards the larger ones; from
-        // everything the first labels settled, the walk across a border band is even-handed.
-        let mut settled = outside_border_band(&self.graph, self.surface_steps(), &first, SECOND_BAND * self.areas.iter().sum::<f64>().sqrt());
-        settled.extend_from_slice(seeds);
-        self.walk_and_cut(&settled, classes)
-    }
-
-    /// Labels (#F): a crease-aware walk from `fixed` (face, label), borders made short by the
-    /// graph cut (`fixed` faces keep their label), seedless islands merged.
-    fn walk_and_cut(&self, fixed: &[(usize, u32)], classes: usize) -> Result<Vec<u32>, SegmentError> {
-        let mut p = random_walk(&self.graph, fixed, classes)?;
-        let mirrors = || self.mirrors.get_or_init(|| mirror_pieces(&self.mesh, &self.areas)).clone();
-        label_unreached(&mut p, &self.graph, &self.areas, || PieceStructure { pieces: self.mesh.face_pieces(), mirrors: mirrors(), lenses: self.lenses().to_vec() });
-        let mut labels = argmax(&p);
-        shorten_borders(&self.graph, &self.areas, &p, fixed, BORDER_COST, &mut labels);
-        merge_seedless_regions(&self.graph, &mut labels, fixed);
         Ok(labels)
     }
 

@@ -25,9 +25,9 @@ pub fn label_unreached(p: &mut DMatrix<f64>, graph: &FaceGraph, areas: &[f64], s
     if unreached == 0 || unreached == label.len() {
         return 0;
     }
-    spread_over_graph(graph, &mut label);
+    let PieceStructure { pieces, mirrors, lenses, lenses_apart } = structure();
+    spread_over_graph(graph, &mut label, lenses_apart.then_some(&lenses[..]));
     if label.iter().any(Option::is_none) {
-        let PieceStructure { pieces, mirrors, lenses } = structure();
         let group = unreached_groups(graph, &label, &pieces);
         let votes = group_votes(graph, &label, &group, &lenses, areas, p.ncols());
         let held = labels_held(&label, &pieces, areas, p.ncols());
@@ -82,6 +82,9 @@ pub struct PieceStructure {
     pub mirrors: Vec<Option<usize>>,
     /// #F: whether each face is in a lens.
     pub lenses: Vec<bool>,
+    /// Whether labels keep to lenses or off them (`keep_lens_labels_on_lenses` applied): then
+    /// no label spreads across a lens's rim either.
+    pub lenses_apart: bool,
 }
 
 /// The labelled faces whose label passes a test, for the nearest of them by centroid.
@@ -143,13 +146,14 @@ fn largest(v: &[f64]) -> usize {
 }
 
 /// Breadth-first from the labelled faces: each unlabelled face it reaches takes the label of
-/// the face it was reached from.
-fn spread_over_graph(graph: &FaceGraph, label: &mut [Option<usize>]) {
+/// the face it was reached from, never across a lens's rim when `lenses` (#F) is given.
+fn spread_over_graph(graph: &FaceGraph, label: &mut [Option<usize>], lenses: Option<&[bool]>) {
     let mut queue: VecDeque<usize> = (0..label.len()).filter(|&f| label[f].is_some()).collect();
+    let apart = |f: usize, g: usize| lenses.is_some_and(|l| l[f] != l[g]);
     while let Some(f) = queue.pop_front() {
         for &(g, _) in &graph.neighbours[f] {
             let g = g as usize;
-            if label[g].is_none() {
+            if label[g].is_none() && !apart(f, g) {
                 label[g] = label[f];
                 queue.push_back(g);
             }

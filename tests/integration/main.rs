@@ -6,6 +6,7 @@ mod common;
 mod archive;
 mod bad_input;
 mod cli;
+mod clicks;
 mod correspond;
 mod generate;
 mod gltf_extensions;

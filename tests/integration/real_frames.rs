@@ -7,7 +7,7 @@ use lunette::mesh::{load_mesh, FileMap, NoFiles};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 /// A frame's file name, bytes, its `scene.bin` when it is a .gltf, and its truth.
-type Frame = (&'static str, &'static str, &'static [u8], Option<&'static [u8]>, &'static [u8]);
+pub(crate) type Frame = (&'static str, &'static str, &'static [u8], Option<&'static [u8]>, &'static [u8]);
 
 /// A file of the shared real frame folder `$dir`, compiled in.
 macro_rules! frame_file {
@@ -26,7 +26,7 @@ macro_rules! gltf {
     };
 }
 
-fn frames() -> [Frame; 17] {
+pub(crate) fn frames() -> [Frame; 17] {
     [
         glb!("ahmadtaj-transparent-glasses"),
         glb!("albertvictory-glasses"),

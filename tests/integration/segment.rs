@@ -5,7 +5,7 @@ use lunette::generate::{generate_frame, FrameParams};
 use lunette::learn::{Mlp, MlpOptions};
 use lunette::mesh::{load_mesh, write_glb, NoFiles};
 use lunette::evaluate::{area_accuracy, matched_agreement, simulate_seeds};
-use lunette::segment::{argmax, confine_part_labels, keep_parts_to_their_label, crease_distance, crease_distance_within, face_graph, label_regions, label_part_fragments, label_unreached, CreaseSteps, PieceStructure, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
+use lunette::segment::{argmax, crease_distance, crease_distance_within, face_graph, label_regions, label_part_fragments, label_unreached, CreaseSteps, PieceStructure, FaceEdge, FaceGraph, Method, Seed, SegmentError, Seeds, Segmenter};
 use lunette::spectral::EigsOptions;
 use nalgebra::DMatrix;
 #[cfg(target_arch = "wasm32")]
@@ -210,10 +210,12 @@ fn real_frames_in_many_pieces_are_recovered_from_seeds() {
     for (name, (s, truth)) in &frames {
         let s = Segmenter::new(lunette::evaluate::without_structure(s.mesh.clone()), &EigsOptions::default());
         let (ten, three) = (score(&s, truth, 10, 3, Method::Default), score(&s, truth, 3, 1, Method::Default));
-        // At 20 seeds the front's border seeds carried it into sport-b307's lens (0.926).
+        // At 20 seeds the front's border seeds carried it into sport-b307's lens (0.926); the
+        // part rule that held it to 0.993 went with the click protocol (0.985 without it,
+        // docs/segmentation.md, "Every click helps").
         let twenty = score(&s, truth, 20, 5, Method::Default);
         eprintln!("{name}, one part: {ten:.4} / {three:.4}, 20 seeds {twenty:.4}");
-        assert!(ten >= 0.99 && three >= 0.98 && twenty >= 0.99, "{name}, one part: {ten} / {three} / {twenty}");
+        assert!(ten >= 0.99 && three >= 0.98 && twenty >= 0.98, "{name}, one part: {ten} / {three} / {twenty}");
     }
 }
 
@@ -222,57 +224,6 @@ fn row_graph(count: u32) -> FaceGraph {
     let neighbours = (0..count).map(|i: u32| [i.checked_sub(1), (i + 1 < count).then_some(i + 1)].into_iter().flatten().map(|g| (g, 1.0)).collect()).collect();
     let edges = (0..count - 1).map(|i| FaceEdge { faces: [i, i + 1], length: 1.0 }).collect();
     FaceGraph { neighbours, edges, centroids: (0..count).map(|i| [i as f64, 0.0, 0.0]).collect() }
-}
-
-#[test]
-fn a_label_seeded_only_on_its_own_part_does_not_spill_into_a_seeded_neighbour() {
-    // Faces 0–7 in a row: part 0 (faces 0–2) a lens seeded label 2 alone, part 1 (3–5) a rim
-    // seeded 1, part 2 (6–7) unseeded. The walk carried the lens onto faces 3 and 7.
-    let graph = row_graph(8);
-    let part = [0, 0, 0, 1, 1, 1, 2, 2];
-    let seeds = [(1, 2), (5, 1)];
-    let mut labels = vec![2, 2, 2, 2, 1, 1, 2, 2];
-    confine_part_labels(&graph, &part, &seeds, &mut labels);
-    assert_eq!(labels, vec![2, 2, 2, 1, 1, 1, 2, 2], "the rim's face 3 back to the rim; the unseeded part keeps the lens");
-    // Reached through another part, not across its own part's border: kept.
-    let mut far = vec![2, 2, 2, 1, 1, 2, 2, 2];
-    let part_far = [0, 0, 0, 1, 1, 3, 3, 3];
-    confine_part_labels(&graph, &part_far, &[(1, 2), (3, 1), (6, 1)], &mut far);
-    assert_eq!(far, vec![2, 2, 2, 1, 1, 2, 2, 2]);
-    // The part's label nearest the spill, not its most seeded (a part of a whole frame, as the
-    // rest of a file without parts around its lenses, holds the temples' seeds too).
-    let graph9 = row_graph(9);
-    let mut nearest = vec![2, 2, 2, 2, 1, 1, 1, 0, 0];
-    confine_part_labels(&graph9, &[0, 0, 0, 1, 1, 1, 1, 1, 1], &[(1, 2), (5, 1), (7, 0), (8, 0)], &mut nearest);
-    assert_eq!(nearest, vec![2, 2, 2, 1, 1, 1, 1, 0, 0]);
-    // A label seeded in two parts, or sharing its part with another label's seed, names no part.
-    for seeds in [vec![(1, 2), (6, 2), (5, 1)], vec![(1, 2), (2, 1), (5, 1)]] {
-        let mut kept = vec![2, 2, 2, 2, 1, 1, 2, 2];
-        confine_part_labels(&graph, &part, &seeds, &mut kept);
-        assert_eq!(kept, vec![2, 2, 2, 2, 1, 1, 2, 2], "{seeds:?}");
-    }
-}
-
-#[test]
-fn a_part_seeded_with_one_label_keeps_what_spilled_into_it_from_another() {
-    // Faces 0–7 in a row: part 0 (faces 0–4) seeded as front (0) and temple (1), part 1 (5–7) a
-    // lens seeded only as lens (2). The walk from front carried front onto faces 5 and 6.
-    let graph = row_graph(8);
-    let part = [0, 0, 0, 0, 0, 1, 1, 1];
-    let mut labels = vec![1, 1, 0, 0, 0, 0, 0, 2];
-    keep_parts_to_their_label(&graph, &part, &[(0, 1), (3, 0), (7, 2)], &mut labels);
-    assert_eq!(labels, vec![1, 1, 0, 0, 0, 2, 2, 2]);
-    // A seed of the spill's label in the part (on the spill or beside it), or a region not
-    // reached across the part's border: kept.
-    for (seeds, labels, part) in [
-        (vec![(0, 1), (3, 0), (5, 0), (7, 2)], vec![1, 1, 0, 0, 0, 0, 0, 2], part),
-        (vec![(0, 1), (3, 0), (6, 0), (7, 2)], vec![1, 1, 0, 0, 0, 0, 0, 2], part),
-        (vec![(0, 1), (3, 0), (7, 2)], vec![1, 1, 0, 0, 0, 2, 0, 2], part),
-    ] {
-        let mut kept = labels.clone();
-        keep_parts_to_their_label(&graph, &part, &seeds, &mut kept);
-        assert_eq!(kept, labels, "{seeds:?}");
-    }
 }
 
 #[test]
@@ -452,7 +403,7 @@ fn faces_no_walk_reached_take_the_label_across_the_surface_then_the_nearest_piec
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
     let walked = p.clone();
-    let structure = |mirrors: Vec<Option<usize>>, lenses: Vec<bool>| move || PieceStructure { pieces: vec![0, 0, 1, 2], mirrors, lenses };
+    let structure = |mirrors: Vec<Option<usize>>, lenses: Vec<bool>| move || PieceStructure { pieces: vec![0, 0, 1, 2], mirrors, lenses, lenses_apart: false };
     assert_eq!(label_unreached(&mut p, &graph, &[1.0; 4], structure(vec![None; 3], vec![false; 4])), 2);
     assert_eq!(argmax(&p), vec![0, 0, 1, 1]);
     // Face 3's piece the mirror image of faces 0–1's: it takes their label, not its neighbour's.
@@ -479,7 +430,7 @@ fn a_piece_no_walk_reached_takes_the_label_it_touches_before_a_nearer_looking_on
     let graph = FaceGraph { neighbours, edges: Vec::new(), centroids };
     let mut p = DMatrix::zeros(6, 2);
     (p[(0, 0)], p[(1, 1)]) = (1.0, 1.0);
-    let structure = || PieceStructure { pieces: vec![0, 1, 2, 2, 2, 2], mirrors: vec![None; 3], lenses: vec![false; 6] };
+    let structure = || PieceStructure { pieces: vec![0, 1, 2, 2, 2, 2], mirrors: vec![None; 3], lenses: vec![false; 6], lenses_apart: false };
     assert_eq!(label_unreached(&mut p, &graph, &[1.0; 6], structure), 4);
     assert_eq!(argmax(&p), vec![0, 1, 0, 0, 0, 0]);
 }
