@@ -16,6 +16,7 @@ if [ ! -x bench/.venv/bin/python ] || ! bench/.venv/bin/python -c 'import scipy'
 fi
 node bench/spectrum.mjs "$@"
 node bench/segment.mjs
+node bench/clicks.mjs
 node bench/page.mjs
 node bench/catalogue.mjs
 node bench/library.mjs

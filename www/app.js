@@ -38,6 +38,9 @@ const state = {
   importing: null, workerTemplates: null,
   // Whether the segmentation worker has a Segment or transfer to answer.
   workerBusy: false,
+  // The seeds the labels on screen were made from (labels follow each click from them), the
+  // request whose labels the page waits for, and the faces a click just changed (flashed).
+  resultSeeds: null, followTimer: null, requestId: 0, awaited: null, flash: null,
   // The helper workers of "Label from templates", and the templates started so far.
   helpers: [], carrying: null, transferWorkersWanted: undefined, helperFault: false, transferWorkers: 0,
 };
@@ -53,23 +56,36 @@ function persist() {
     labels: state.labels, seeds: [...state.seeds], carried: [...state.carried],
     transferred: state.transferred && [...state.transferred],
     result: state.result && [...state.result], uncertain: state.uncertain && [...state.uncertain],
+    resultSeeds: state.resultSeeds && [...state.resultSeeds],
   });
 }
 
-/** Records the seeds before a change, for undo. */
+/** What undo brings back: the seeds and the labels that were on screen with them. */
+function snapshot() {
+  return {
+    seeds: new Map(state.seeds), carried: new Map(state.carried), labels: [...state.labels],
+    result: state.result, resultSeeds: state.resultSeeds, transferred: state.transferred, uncertain: state.uncertain,
+  };
+}
+
+/** Records the seeds and labels before a change, for undo. */
 function checkpoint() {
-  state.undo.push(new Map(state.seeds));
+  state.undo.push(snapshot());
   if (state.undo.length > 200) state.undo.shift();
   state.redo = [];
   state.dirty = true;
 }
 
+/** Undo (or redo): the seeds and exactly the labels shown with them; a labelling under way
+ *  for the seeds left behind is dropped. */
 function restoreSeeds(from, to) {
   if (from.length === 0) return;
-  to.push(new Map(state.seeds));
-  state.seeds = from.pop();
-  paint();
-  persist();
+  to.push(snapshot());
+  const s = from.pop();
+  Object.assign(state, { seeds: s.seeds, carried: s.carried, labels: s.labels, result: s.result, resultSeeds: s.resultSeeds, transferred: s.transferred, uncertain: s.uncertain });
+  clearTimeout(state.followTimer);
+  state.awaited = null;
+  renderPalette(); renderResult(); paint(); persist();
 }
 
 function say(text) { $('#status').textContent = text; }
@@ -86,6 +102,7 @@ function paint() {
     rgb.set(c, f * 3);
   }
   if (state.highlight) for (const f of state.highlight) rgb.set([255, 0, 200], f * 3);
+  if (state.flash) for (const f of state.flash) rgb.set(rgb.subarray(f * 3, f * 3 + 3).map((v) => 255 - (255 - v) / 3), f * 3);
   for (const [face, label] of state.carried) rgb.set(labelColour(label).map((v) => Math.round(v * 0.8)), face * 3);
   for (const [face, label] of state.seeds) rgb.set(labelColour(label).map((v) => Math.round(v * 0.6)), face * 3);
   state.view.set_face_colors(rgb);
@@ -210,18 +227,24 @@ function startWorker() {
   state.workerTemplates = null;
   state.workerReady = false;
   state.workerBusy = false;
+  state.awaited = null;
   state.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   state.worker.onmessage = ({ data }) => {
     if (data.type === 'progress') setProgress(data.stage, data.fraction);
     else if (data.type === 'carrying') templates.showCarrying(data.template, data.of);
     else if (data.type === 'transfer-rule') state.helpers.forEach((h) => h.carry(data.request, data.rule));
-    else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); }
+    else if (data.type === 'ready') { state.workerReady = true; state.areas = data.areas; setProgress(null); if (state.pending) segment(); else scheduleFollow(0); }
     if (['labels', 'transferred', 'error'].includes(data.type)) state.workerBusy = false;
     if (data.type === 'labels') {
-      state.result = data.labels; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
+      if (state.awaited?.id !== data.id) return;
+      const { seeds } = state.awaited;
+      state.awaited = null;
+      flashChanges(state.result, data.labels);
+      state.result = data.labels; state.resultSeeds = seeds; state.uncertain = null; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
-      showUnseeded(); renderResult(); paint(); persist(); say('Segmented.');
+      showUnseeded(); renderResult(); paint(); persist(); say(data.follow ? 'Labels follow your clicks.' : 'Segmented.');
       frames.setFrameStatus({ status: 'checked' });
+      if (!sameSeeds(seeds, state.seeds)) scheduleFollow(0);
     } else if (data.type === 'transferred') {
       state.workerTemplates = data.key;
       checkpoint();
@@ -229,7 +252,7 @@ function startWorker() {
       state.seeds = new Map();
       state.carried = new Map([...data.seedFaces].map((f, i) => [f, data.seedLabels[i]]));
       state.transferred = Uint32Array.from(data.labels);
-      state.result = data.labels; setProgress(null); $('#cancel').hidden = true;
+      state.result = data.labels; state.resultSeeds = null; setProgress(null); $('#cancel').hidden = true;
       state.lastSeconds = (performance.now() - state.started) / 1000;
       state.uncertain = data.confidence ? uncertainMask(data.confidence) : null;
       showUnseeded(); renderPalette(); renderResult(); paint(); persist();
@@ -238,6 +261,7 @@ function startWorker() {
       const from = data.templates === 1 ? 'the template' : `${data.templates} templates`;
       say(`Labelled from ${from}: ${uncertain} % of the surface is uncertain (drawn faded) — check it, seed where it is wrong and Segment.`);
     } else if (data.type === 'error') {
+      state.awaited = null;
       setProgress(null); $('#cancel').hidden = true;
       warn(data.fatal ? `The segmentation worker failed (${data.message}); it has been restarted, your seeds are kept.` : data.message);
       if (data.fatal) startWorker();
@@ -278,6 +302,9 @@ async function show(mesh, source) {
   state.carried = new Map();
   state.transferred = null;
   state.result = null;
+  state.resultSeeds = null;
+  state.awaited = null;
+  state.flash = null;
   state.uncertain = null;
   state.undo = [];
   state.redo = [];
@@ -294,6 +321,7 @@ async function show(mesh, source) {
     state.transferred = saved.transferred?.length === mesh.face_count() ? Uint32Array.from(saved.transferred) : null;
     state.result = saved.result && saved.result.length === mesh.face_count() ? Uint32Array.from(saved.result) : null;
     state.uncertain = state.result && saved.uncertain?.length === mesh.face_count() ? Uint8Array.from(saved.uncertain) : null;
+    state.resultSeeds = state.result && saved.resultSeeds ? new Map(saved.resultSeeds.filter(fits)) : null;
     renderPalette();
   }
   renderResult();
@@ -325,7 +353,7 @@ function showParts(mesh) {
   pieces.renderParts($('#parts'), parts, (i) => {
     checkpoint();
     state.faceParts.forEach((p, f) => { if (p === i) state.seeds.set(f, state.current); });
-    paint(); persist();
+    paint(); seeded();
     say(`Seeded the part ${parts[i].name} as ${state.labels[state.current]}.`);
   });
 }
@@ -351,11 +379,76 @@ function segment() {
   const faces = [...state.seeds.keys()];
   const carriedFaces = [...state.carried.keys()];
   state.workerBusy = true;
+  const id = ++state.requestId;
+  state.awaited = { id, seeds: new Map(state.seeds) };
   state.worker.postMessage({
-    type: 'segment', faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
+    type: 'segment', id, faces, labels: faces.map((f) => state.seeds.get(f)), classes: state.labels.length, method: $('#method').value,
     carriedFaces, carriedLabels: carriedFaces.map((f) => state.carried.get(f)),
     transferred: state.transferred ?? [],
   });
+}
+
+/** How long the page waits after a click before labelling: clicks in quick succession, and
+ *  the strokes of a drag, go together. */
+const FOLLOW_DELAY_MS = 120;
+
+/** Labels follow the seeds: after each change, once the clicks pause. */
+function scheduleFollow(delay = FOLLOW_DELAY_MS) {
+  clearTimeout(state.followTimer);
+  state.followTimer = setTimeout(follow, delay);
+}
+
+/** Labels again after the seeds changed: only what the change contests is decided again, the
+ *  labels on screen stay elsewhere (a transfer's correction goes through Segment's path). */
+function follow() {
+  if (!state.mesh || state.seeds.size === 0 || !state.workerReady) return;
+  if (state.awaited) return; // its answer schedules the next one
+  if (state.workerBusy) { scheduleFollow(); return; } // a transfer or Segment first
+  if (state.carried.size > 0) { segment(); return; }
+  if (state.result && state.resultSeeds && sameSeeds(state.resultSeeds, state.seeds)) return;
+  state.started = performance.now();
+  const faces = [...state.seeds.keys()];
+  const shown = state.result && state.resultSeeds ? state.result : [];
+  const before = shown.length ? [...state.resultSeeds.keys()] : [];
+  state.workerBusy = true;
+  const id = ++state.requestId;
+  state.awaited = { id, seeds: new Map(state.seeds) };
+  state.worker.postMessage({
+    type: 'follow', id, faces, labels: faces.map((f) => state.seeds.get(f)),
+    beforeFaces: before, beforeLabels: before.map((f) => state.resultSeeds.get(f)),
+    shown: Uint32Array.from(shown), classes: state.labels.length, method: $('#method').value,
+  });
+}
+
+function sameSeedsAsShown() {
+  return state.resultSeeds && sameSeeds(state.resultSeeds, state.seeds);
+}
+
+function sameSeeds(a, b) {
+  if (a.size !== b.size) return false;
+  for (const [f, l] of a) if (b.get(f) !== l) return false;
+  return true;
+}
+
+/** How long the faces a click changed stay lit. */
+const FLASH_MS = 600;
+
+/** Lights the faces whose label changed from `before` to `after` (#F each) for a moment. */
+function flashChanges(before, after) {
+  if (!before || before.length !== after.length) return;
+  const changed = [];
+  for (let f = 0; f < after.length; f++) if (before[f] !== after[f]) changed.push(f);
+  if (changed.length === 0) return;
+  state.flash = changed;
+  state.lastFlash = changed.length;
+  clearTimeout(state.flashTimer);
+  state.flashTimer = setTimeout(() => { state.flash = null; paint(); }, FLASH_MS);
+}
+
+/** After the user's seeds changed: kept, and the labels follow. */
+function seeded() {
+  persist();
+  scheduleFollow();
 }
 
 function exportLabels() {
@@ -401,7 +494,8 @@ function loadSeeds(text) {
     checkpoint();
     state.labels = data.labels.map(String);
     state.seeds = seeds;
-    renderPalette(); paint(); persist();
+    state.result = null; state.resultSeeds = null;
+    renderPalette(); renderResult(); paint(); seeded();
     say(`Loaded ${seeds.size} seeds.`);
   } catch (error) {
     warn(`Could not load the seeds: ${error.message}`);
@@ -501,7 +595,7 @@ async function main() {
     canvas.width = Math.max(1, canvas.clientWidth * (window.devicePixelRatio || 1));
     canvas.height = Math.max(1, canvas.clientHeight * (window.devicePixelRatio || 1));
     state.view = await View.create(canvas);
-    wireCanvas(state, { paint, checkpoint, persist, draw });
+    wireCanvas(state, { paint, checkpoint, persist: seeded, draw });
     await show(sample_frame(SAMPLE_RESOLUTION), { type: 'sample', resolution: SAMPLE_RESOLUTION });
     say('Sample frame loaded.');
     await frames.restoreCatalogue();
@@ -528,6 +622,10 @@ window.lunette = {
   highlighted: () => state.highlight?.length ?? 0,
   /** The piece of each input face. */
   inputPieces: () => state.mesh.labels_to_seg(state.pieces).trim().split('\n').map(Number),
+  /** Whether labels for the latest seeds are still to come. */
+  following: () => state.awaited !== null || (state.resultSeeds !== null && !sameSeedsAsShown()),
+  /** How many faces the last click changed (lit for a moment). */
+  flashed: () => state.lastFlash ?? 0,
   /** Seconds from the last Segment or Label from templates to its labels. */
   lastSeconds: () => state.lastSeconds,
   /** Makes the worker run out of memory, as a mesh too large for this browser would. */

@@ -3,7 +3,9 @@
 // Messages in: {type: 'open', names, contents} | {type: 'sample', resolution} (prepare a mesh) |
 // {type: 'spectrum', source} (the spectrum worker: prepare `source`, compute its spectrum, post
 // it, done) | {type: 'set-spectrum', values, vectors} | {type: 'segment', faces, labels,
-// carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'transfer', templates, key,
+// carriedFaces, carriedLabels, transferred, classes, method, id} | {type: 'follow', faces, labels,
+// beforeFaces, beforeLabels, shown, classes, method, id} (labels after a click, the rest kept) |
+// {type: 'transfer', templates, key,
 // classes} (templates left out: those of the last transfer, if its key is the same) |
 // {type: 'exhaust-memory'} (the out-of-memory test) | {type: 'catalogue-templates', templates,
 // classes} then {type: 'label-frame', index, source} per frame (a catalogue's worker) |
@@ -227,6 +229,14 @@ function segment(data) {
   postMessage({ type: 'labels', labels, id: data.id });
 }
 
+/** Labels after a click: only what the changed seeds contest is decided again (`follow`). */
+function follow(data) {
+  if (!prepared) throw new Error('the mesh is still being prepared');
+  const u32 = (a) => Uint32Array.from(a ?? []);
+  const labels = prepared.follow(u32(data.faces), u32(data.labels), u32(data.beforeFaces), u32(data.beforeLabels), u32(data.shown), data.classes, data.method);
+  postMessage({ type: 'labels', labels, id: data.id, follow: true });
+}
+
 self.onmessage = async ({ data }) => {
   await ready;
   try {
@@ -244,6 +254,7 @@ self.onmessage = async ({ data }) => {
     else if (data.type === 'prepare-share') prepareShare(data);
     else if (data.type === 'carry-share') carryShare(data);
     else if (data.type === 'segment') segment(data);
+    else if (data.type === 'follow') follow(data);
     else if (data.type === 'exhaust-memory') exhaust_memory();
     else if (data.type === 'catalogue-templates') catalogueTemplates(data);
     else if (data.type === 'label-frame') labelFrame(data);

@@ -79,6 +79,21 @@ impl SegmentSession {
         self.segmenter.segment_corrected(&user, &carried, &transferred, classes, method).map_err(js_error)
     }
 
+    /// Labels for every welded face after the user's seeds changed from `before_faces[i]`
+    /// seeded `before_labels[i]` to `faces[i]` seeded `labels[i]`, `shown` (#F) being the labels
+    /// on screen, computed from the seeds before: only the regions the change contests and the
+    /// borders next to them are decided again (`Segmenter::follow_clicks`); with no labels
+    /// shown yet (empty), every face is.
+    #[allow(clippy::too_many_arguments)]
+    pub fn follow(&self, faces: Vec<u32>, labels: Vec<u32>, before_faces: Vec<u32>, before_labels: Vec<u32>, shown: Vec<u32>, classes: usize, method: &str) -> Result<Vec<u32>, JsError> {
+        let method: Method = method.parse().map_err(js_error)?;
+        let seeds = self.seeds(&faces, &labels, classes);
+        let before = self.seeds(&before_faces, &before_labels, classes);
+        let fits = shown.len() == self.segmenter.areas.len() && shown.iter().all(|&l| (l as usize) < classes);
+        let shown = if fits { shown } else { Vec::new() };
+        self.segmenter.follow_clicks(&shown, &before, &seeds, classes, method).map_err(js_error)
+    }
+
     /// The mesh's counts, as `MeshHandle::summary` gives them.
     pub fn summary(&self) -> Result<JsValue, JsError> {
         serde_wasm_bindgen::to_value(&self.segmenter.mesh.summary()).map_err(js_error)
