@@ -60,14 +60,67 @@ fn lanczos_matches_a_dense_solve() {
     for mesh in &meshes {
         let k = 30;
         let e = solve(mesh, lanczos_only(k));
-        let (dense, _) = eigs_dense(&cotmatrix(mesh), &massmatrix(mesh));
+        let (dense, dense_vectors) = eigs_dense(&cotmatrix(mesh), &massmatrix(mesh));
         let scale = dense[k - 1];
         for i in 0..k {
             let err = (e.values[i] - dense[i]).abs() / dense[i].abs().max(1e-3 * scale);
             assert!(err < 1e-8, "λ{i}: {} vs dense {} ({err:e})", e.values[i], dense[i]);
         }
         check_pairs(mesh, &e);
+        check_spans(mesh, &e, &dense, &dense_vectors);
     }
+}
+
+/// Every cluster of equal eigenvalues (within 1e-6) that lies wholly among the first k: the
+/// Lanczos vectors span the dense solve's eigenspace (each keeps its M-norm, 1, on projection).
+fn check_spans(mesh: &TriMesh, e: &Eigen, dense: &[f64], vectors: &nalgebra::DMatrix<f64>) {
+    let mass = massmatrix(mesh);
+    let k = e.values.len();
+    let floor = 1e-3 * dense[k - 1];
+    let mut start = 0;
+    while start < k {
+        let mut end = start + 1;
+        while end < dense.len() && (dense[end] - dense[start]).abs() <= 1e-6 * dense[end].abs().max(floor) {
+            end += 1;
+        }
+        if end > k {
+            break;
+        }
+        for c in start..end {
+            let projected: f64 = (start..end)
+                .map(|d| (0..mass.len()).map(|v| e.vectors[(v, c)] * vectors[(v, d)] * mass[v]).sum::<f64>().powi(2))
+                .sum();
+            assert!((1.0 - projected).abs() < 1e-9, "vector {c} outside λ{start}..λ{end}'s eigenspace: {projected}");
+        }
+        start = end;
+    }
+}
+
+#[test]
+fn pieces_of_three_sizes_match_their_dense_spectra() {
+    // Each 642-vertex piece is small beside k = 50 (basis 154): its iteration restarts, where
+    // the null pair's θ, thousands of times the others', once stalled the residuals.
+    let unit = jittered(icosphere(3), 0.01);
+    let (dense, _) = eigs_dense(&cotmatrix(&unit), &massmatrix(&unit));
+    let radii = [1.0, 1.3, 1.7];
+    let mut mesh = TriMesh { positions: Vec::new(), faces: Vec::new() };
+    for (p, r) in radii.iter().enumerate() {
+        let mut piece = unit.clone();
+        for x in &mut piece.positions {
+            *x = [x[0] * r + 4.0 * p as f64, x[1] * r, x[2] * r];
+        }
+        mesh.append(&piece);
+    }
+    let e = solve(&mesh, lanczos_only(50));
+    // The cotangent Laplacian is scale-free and the mass grows as r²: each piece's λ/r².
+    let mut expected: Vec<f64> = radii.iter().flat_map(|r| dense.iter().map(move |l| l / (r * r))).collect();
+    expected.sort_by(f64::total_cmp);
+    let scale = expected[49];
+    for (i, (got, want)) in e.values.iter().zip(&expected).enumerate() {
+        let err = (got - want).abs() / want.abs().max(1e-3 * scale);
+        assert!(err < 1e-8, "λ{i}: {got} vs {want} ({err:e})");
+    }
+    check_pairs(&mesh, &e);
 }
 
 #[test]
