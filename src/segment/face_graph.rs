@@ -31,9 +31,11 @@ pub const CREASE_CONVEX_FACTOR: f64 = 0.02;
 
 /// Where two of the file's parts (glTF primitives: a lens and its rim welded together) meet:
 /// the walk's weight and the cut's price of border length are scaled by these, a border the
-/// modeller drew (docs/segmentation.md, "Frames in many pieces").
+/// modeller drew, which the cut takes for free (0.1 and 0 measured alike on every frame, PSB,
+/// real and generated, careful and clicking: docs/segmentation.md, "Frames in many pieces" and
+/// "Every click helps").
 const PART_BORDER_WEIGHT: f64 = 0.01;
-const PART_BORDER_LENGTH: f64 = 0.1;
+const PART_BORDER_LENGTH: f64 = 0.0;
 
 /// Builds the face graph of `mesh` with w = exp(−d / mean d), d = η(1 − cos θ) the dihedral
 /// distance, η = 1 across concave edges and `convex_factor` across convex ones, and lower
