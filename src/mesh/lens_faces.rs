@@ -11,6 +11,9 @@ const LEAST_LENS_ASPECT: f64 = 0.25;
 /// lens welded to its rim meets it at a crease (sport-b307: 46°–63°, its front's own creases
 /// 13° and less at the 90th percentile), and a file without parts says no more.
 const LEAST_LENS_SMOOTHNESS: f64 = 0.8;
+/// A frame drawn see-through over this share of its surface or more says nothing about where
+/// its lenses are (logans: one blended, transmissive material for everything).
+const ALL_SEE_THROUGH: f64 = 0.95;
 /// A region of one part is all lens when its lens faces cover this share of it.
 const LENS_SHARE_OF_ITS_PART: f64 = 0.9;
 
@@ -23,8 +26,14 @@ const LENS_SHARE_OF_ITS_PART: f64 = 0.9;
 pub fn lens_faces(mesh: &LoadedMesh) -> Vec<bool> {
     let m = &mesh.welded.mesh;
     let input_faces = || mesh.welded.input_face.iter().map(|&f| f as usize);
-    let see_through = see_through_faces(&mesh.parts, input_faces());
     let (areas, centroids) = (m.face_areas(), m.centroids());
+    let mut see_through = see_through_faces(&mesh.parts, input_faces());
+    let drawn: f64 = (0..areas.len()).filter(|&f| see_through[f]).map(|f| areas[f]).sum();
+    if drawn >= ALL_SEE_THROUGH * areas.iter().sum::<f64>() {
+        // One see-through material over the whole frame (its texture masks the lenses) tells
+        // no part from another: look for the lenses by shape.
+        see_through.iter_mut().for_each(|s| *s = false);
+    }
     let marks: Vec<u32> = see_through.iter().map(|&s| s as u32).collect();
     let mut lens = see_through.clone();
     let neighbours = &mesh.topology.face_neighbours;
